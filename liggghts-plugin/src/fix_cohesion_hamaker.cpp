@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_mesh_surface.h"
 #include "fix_property_global.h"
 #include "force.h"
 #include "keyword_parsing.hpp"
@@ -19,7 +20,9 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "pcdd/errors.hpp"
+#include "pcdd/triangle_distance.hpp"
 #include "private_member_access.hpp"
+#include "tri_mesh.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -71,8 +74,12 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
         w.position = in.positive("wall zcylinder radius");
         w.cx = in.number("wall zcylinder cx");
         w.cy = in.number("wall zcylinder cy");
+      } else if (kind == "mesh") {
+        w.kind = WallKind::mesh;
+        w.mesh_id = in.word("wall mesh fix ID");
       } else {
-        in.fail("keyword 'wall' expects xplane, yplane, zplane or zcylinder, got '" + kind + "'");
+        in.fail("keyword 'wall' expects xplane, yplane, zplane, zcylinder or mesh, got '" + kind +
+                "'");
       }
       w.law.hamaker_constant = in.non_negative("wall " + kind + " hamaker constant");
       walls_.push_back(w);
@@ -101,6 +108,8 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
   for (const Wall& w : walls_)
     if (w.law.hamaker_constant > 0.0) active.push_back(w);
   walls_.swap(active);
+  for (const Wall& w : walls_)
+    if (w.kind == WallKind::mesh) any_mesh_ = true;
 
   scalar_flag = 1;
   extscalar = 1;
@@ -137,8 +146,26 @@ void FixCohesionHamaker::read_hamaker_constants() {
     }
 }
 
+void FixCohesionHamaker::resolve_meshes() {
+  for (Wall& w : walls_) {
+    if (w.kind != WallKind::mesh) continue;
+    const int k = modify->find_fix(w.mesh_id.c_str());
+    w.mesh = k < 0 ? nullptr : dynamic_cast<FixMeshSurface*>(modify->fix[k]);
+    if (w.mesh == nullptr)
+      fatal(error, "fix cohesion/hamaker: keyword 'wall mesh': '" + w.mesh_id +
+                       "' is not the ID of a fix mesh/surface" +
+                       (k < 0 ? " (no fix with that ID)" : ""));
+    // Candidates are found at neighbour builds; a moving mesh would need its own rebuild
+    // trigger, which LIGGGHTS keeps private to fix wall/gran.
+    if (w.mesh->triMesh()->isMoving())
+      fatal(error, "fix cohesion/hamaker: keyword 'wall mesh " + w.mesh_id +
+                       "': moving meshes (fix move/mesh) are not supported");
+  }
+}
+
 void FixCohesionHamaker::init() {
   read_hamaker_constants();
+  resolve_meshes();
   pair_ = force->pair_match("gran", 0);
   if (any_pair_ && pair_ == nullptr)
     fatal(error, "fix cohesion/hamaker: needs a granular pair style (pair_style gran ...) "
@@ -187,6 +214,10 @@ void FixCohesionHamaker::grow_per_atom() {
 void FixCohesionHamaker::wall_gap(const Wall& wall, const double* x, double radius, double& gap,
                                   double* dir) const {
   dir[0] = dir[1] = dir[2] = 0.0;
+  if (wall.kind == WallKind::mesh) {
+    mesh_gap(wall, x, radius, gap, dir);
+    return;
+  }
   if (wall.kind == WallKind::zcylinder) {
     const double dx = x[0] - wall.cx, dy = x[1] - wall.cy;
     const double rho = std::sqrt(dx * dx + dy * dy);
@@ -203,6 +234,66 @@ void FixCohesionHamaker::wall_gap(const Wall& wall, const double* x, double radi
   dir[axis] = d >= 0.0 ? 1.0 : -1.0;
 }
 
+void FixCohesionHamaker::triangle_gap(const Wall& wall, int tri, const double* x, double radius,
+                                      double& gap, double* dir) {
+  TriMesh* mesh = wall.mesh->triMesh();
+  pcdd::Point3 node[3];
+  for (int j = 0; j < 3; ++j) mesh->node_slow(tri, j, node[j].data());
+  const pcdd::Point3 p{x[0], x[1], x[2]};
+  const pcdd::Point3 q = pcdd::closest_point_on_triangle(p, node[0], node[1], node[2]);
+  const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  gap = r - radius;
+  for (int k = 0; k < 3; ++k) dir[k] = r > 0.0 ? d[k] / r : 0.0;
+}
+
+void FixCohesionHamaker::mesh_gap(const Wall& wall, const double* x, double radius, double& gap,
+                                  double* dir) {
+  gap = 1e300;
+  dir[0] = dir[1] = dir[2] = 0.0;
+  TriMesh* mesh = wall.mesh->triMesh();
+  const int n = mesh->sizeLocal() + mesh->sizeGhost();
+  for (int t = 0; t < n; ++t) {
+    double g, e[3];
+    triangle_gap(wall, t, x, radius, g, e);
+    if (g < gap) {
+      gap = g;
+      for (int k = 0; k < 3; ++k) dir[k] = e[k];
+    }
+  }
+}
+
+void FixCohesionHamaker::apply_mesh_walls() {
+  // Candidates are grouped by (atom, wall): the nearest triangle of each group acts. Using the
+  // nearest point of the whole mesh (not a sum over triangles) counts a flat wall once even
+  // where the particle faces an edge shared by two triangles.
+  double** x = atom->x;
+  double** f = atom->f;
+  const double* radius = atom->radius;
+  std::size_t k = 0;
+  while (k < mesh_candidates_.size()) {
+    const int i = mesh_candidates_[k].atom, w = mesh_candidates_[k].wall;
+    double gap = 1e300, dir[3] = {0.0, 0.0, 0.0};
+    for (; k < mesh_candidates_.size() && mesh_candidates_[k].atom == i &&
+           mesh_candidates_[k].wall == w;
+         ++k) {
+      double g, e[3];
+      triangle_gap(walls_[w], mesh_candidates_[k].tri, x[i], radius[i], g, e);
+      if (g < gap) {
+        gap = g;
+        for (int c = 0; c < 3; ++c) dir[c] = e[c];
+      }
+    }
+    if (gap >= s_max_) continue;
+    const double force = pcdd::hamaker_particle_wall_force(radius[i], gap, walls_[w].law);
+    touch(i);
+    for (int c = 0; c < 3; ++c) {
+      f[i][c] += force * dir[c];
+      accumulated_[i][c] += force * dir[c];
+    }
+  }
+}
+
 void FixCohesionHamaker::touch(int i) {
   if (accumulated_[i][4] == 0.0) {
     accumulated_[i][4] = 1.0;
@@ -216,7 +307,12 @@ void FixCohesionHamaker::pre_force(int) {
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   // Atom indices change only when the neighbour lists are rebuilt (exchange, sorting).
-  const bool rebuilt = neighbor->ago == 0 || nlocal != nlocal_at_build_;
+  bool rebuilt = neighbor->ago == 0 || nlocal != nlocal_at_build_;
+  int mesh_triangles = 0;  // local + ghost triangles of all mesh walls (they move at rebuilds)
+  for (const Wall& w : walls_)
+    if (w.kind == WallKind::mesh)
+      mesh_triangles += w.mesh->triMesh()->sizeLocal() + w.mesh->triMesh()->sizeGhost();
+  if (mesh_triangles != mesh_triangles_at_build_) rebuilt = true;
 
   // Per-atom output: clear what the last step wrote (everything after a rebuild).
   if (rebuilt || newton_pair) {
@@ -284,15 +380,27 @@ void FixCohesionHamaker::pre_force(int) {
     // builds no particle moves more than skin/2, so no other particle can come within s_max.
     if (rebuilt) {
       wall_candidates_.clear();
+      mesh_candidates_.clear();
       for (int i = 0; i < nlocal; ++i) {
         if (!(mask[i] & groupbit)) continue;
         for (std::size_t w = 0; w < walls_.size(); ++w) {
           double gap, dir[3];
+          if (walls_[w].kind == WallKind::mesh) {
+            TriMesh* mesh = walls_[w].mesh->triMesh();
+            const int n = mesh->sizeLocal() + mesh->sizeGhost();
+            for (int t = 0; t < n; ++t) {
+              triangle_gap(walls_[w], t, x[i], radius[i], gap, dir);
+              if (gap < s_max_ + neighbor->skin)
+                mesh_candidates_.push_back({i, static_cast<int>(w), t});
+            }
+            continue;
+          }
           wall_gap(walls_[w], x[i], radius[i], gap, dir);
           if (gap < s_max_ + neighbor->skin) wall_candidates_.push_back({i, static_cast<int>(w)});
         }
       }
     }
+    if (any_mesh_) apply_mesh_walls();
     for (const auto& [i, w] : wall_candidates_) {
       const Wall& wall = walls_[w];
       double gap, dir[3];
@@ -306,7 +414,10 @@ void FixCohesionHamaker::pre_force(int) {
       }
     }
   }
-  if (rebuilt) nlocal_at_build_ = nlocal;
+  if (rebuilt) {
+    nlocal_at_build_ = nlocal;
+    mesh_triangles_at_build_ = mesh_triangles;
+  }
 
   // Outputs of the touched atoms; then restore the all-zero accumulator for the next step.
   auto finish = [&](int i) {
@@ -381,6 +492,10 @@ void FixCohesionHamaker::unpack_reverse_comm(int n, int* list, double* buf) {
     for (int k = 0; k < 4; ++k) accumulated_[list[i]][k] += buf[m++];
 }
 
-double FixCohesionHamaker::memory_usage() { return 7.0 * sizeof(double) * nmax_ + sizeof(int) * (touched_.capacity() + 2 * wall_candidates_.capacity()); }
+double FixCohesionHamaker::memory_usage() {
+  return 7.0 * sizeof(double) * nmax_ +
+         sizeof(int) * (touched_.capacity() + 2 * wall_candidates_.capacity() +
+                        3 * mesh_candidates_.capacity());
+}
 
 }  // namespace pcdd::liggghts

@@ -1,14 +1,17 @@
 #pragma once
 // fix ID group cohesion/hamaker s_max S [h0 H] [wall xplane|yplane|zplane P A] [wall zcylinder R CX CY A]
+//     [wall mesh MESH_FIX_ID A]
 //
 // Hamaker van der Waals cohesion (DESIGN §1.4) added on top of any stock `pair_style gran`
 // contact model; the force laws are pcdd::core's (pcdd/hamaker.hpp), this fix only finds the
 // pairs and applies the forces. Particle–particle Hamaker constants per type pair come from
 // `fix property/global hamakerConstant peratomtypepair N A11 A12 ...` (LIGGGHTS' convention);
-// particle–wall constants are given per wall. Doc: liggghts-plugin/doc/fix_cohesion_hamaker.txt
+// particle–wall constants are given per wall; a mesh wall (fix mesh/surface) acts through the
+// nearest point of its triangles. Doc: liggghts-plugin/doc/fix_cohesion_hamaker.txt
 //
 // Outputs: per-atom array f_ID[1] = |F_vdW| on the particle, f_ID[2] = number of cohesive
 // partners (particles within s_max with A > 0); global scalar f_ID = total vdW energy.
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,6 +20,7 @@
 
 namespace LAMMPS_NS {
 class Pair;
+class FixMeshSurface;
 }
 
 namespace pcdd::liggghts {
@@ -36,12 +40,14 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   void unpack_reverse_comm(int n, int* list, double* buf) override;
   double memory_usage() override;
 
-  enum class WallKind { xplane, yplane, zplane, zcylinder };
+  enum class WallKind { xplane, yplane, zplane, zcylinder, mesh };
   struct Wall {
     WallKind kind;
     double position;     // plane coordinate, or cylinder radius
     double cx, cy;       // cylinder axis (zcylinder)
     HamakerParameters law;
+    std::string mesh_id;                          // mesh: ID of the fix mesh/surface
+    LAMMPS_NS::FixMeshSurface* mesh = nullptr;    // resolved in init()
   };
 
   // Read by fix coupling/pcdd's start-up checks (the vdW time scale at H0); valid after init().
@@ -53,6 +59,13 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
  private:
   // Gap, attraction direction (unit vector from the particle towards the wall) for atom i.
   void wall_gap(const Wall& wall, const double* x, double radius, double& gap, double* dir) const;
+  // Mesh wall: gap and direction to the nearest point of triangle `tri` (local or ghost).
+  static void triangle_gap(const Wall& wall, int tri, const double* x, double radius, double& gap,
+                           double* dir);
+  // Mesh wall: the nearest of all its triangles (output only: O(triangles) per particle).
+  static void mesh_gap(const Wall& wall, const double* x, double radius, double& gap, double* dir);
+  void resolve_meshes();
+  void apply_mesh_walls();
   void grow_per_atom();
   void read_hamaker_constants();
 
@@ -73,6 +86,14 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   double** output_ = nullptr;  // per local atom: |F|, partner count  (= array_atom)
   std::vector<int> touched_;
   std::vector<std::pair<int, int>> wall_candidates_;  // (atom, wall) near a wall at the last build
+  // Mesh walls: (atom, wall, triangle) within s_max + skin at the last build, grouped by atom
+  // and wall; each particle feels one force per mesh, from its nearest triangle.
+  struct MeshCandidate {
+    int atom, wall, tri;
+  };
+  std::vector<MeshCandidate> mesh_candidates_;
+  bool any_mesh_ = false;
+  int mesh_triangles_at_build_ = -1;
   int nlocal_at_build_ = -1;
 };
 

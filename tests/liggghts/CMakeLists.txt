@@ -29,7 +29,8 @@ pcdd_liggghts_test(zero_hamaker_equals_stock
   ${LIGGGHTS_EXECUTABLE} ${_pcdd} ${_inputs}/in.stock_hertz_insert ${_work}/zero_hamaker
   ${_inputs}/in.zero_hamaker)
 
-foreach(mode energy-pp energy-wall energy-pp-from-outside-skin equilibrium-pp equilibrium-wall)
+foreach(mode energy-pp energy-wall energy-pp-from-outside-skin equilibrium-pp equilibrium-wall
+             energy-meshwall equilibrium-meshwall moving-meshwall)
   pcdd_liggghts_test(hamaker_${mode}
     ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_hamaker.py ${mode} ${_pcdd} ${_inputs}
     ${_work}/hamaker_${mode})

@@ -11,6 +11,11 @@
     1/2 (m/2) v^2 = 1/2 (m/2) v0^2 - E(s) within 1 %. With LIGGGHTS' own rebuild trigger
     (skin/2 per particle) the pair would be listed only at a gap of ~0.1 um; the fix's tighter
     trigger ((skin - s_max)/2) must catch it before s_max.
+  energy-meshwall / equilibrium-meshwall: the same as the -wall modes with the plane x = 0 given
+    as a mesh (fix mesh/surface, two triangles whose shared edge runs under the sphere, so a
+    force counted once per triangle would double) and the stock mesh wall contact.
+  moving-meshwall: the mesh moved by fix move/mesh must be refused with an ERROR naming it
+    (candidates are found at neighbour builds; a moving mesh is not supported).
   equilibrium-pp / equilibrium-wall: with a damped linear spring contact (k = 10 N/m) the spheres
     settle in contact with overlap delta such that k delta = F_vdW(H0), within 1 %:
       pair  F(H0) = A R/(12 H0^2),   wall  F(H0) = A R/(6 H0^2)
@@ -30,8 +35,21 @@ A, S_MAX = 1e-19, 2e-6
 def main():
     mode, exe, inputs, workdir = sys.argv[1:5]
     wall = mode.endswith("wall")
-    script = os.path.join(inputs, "in.sphere_wall" if wall else "in.two_spheres")
+    mesh = mode.endswith("meshwall")
+    script = os.path.join(inputs, "in.sphere_mesh_wall" if mesh else
+                          "in.sphere_wall" if wall else "in.two_spheres")
     common = {"A": A, "smax": S_MAX, "skin": 4e-6}
+    if mesh:
+        common["meshfile"] = os.path.abspath(os.path.join(inputs, "plane_x0.stl"))
+    if mode == "moving-meshwall":
+        code, out = lr.run(exe, script, workdir, dict(common, s0=1e-6, damp=0.0, dt=1e-7, nsteps=10,
+                           every=1, move="fix mv all move/mesh mesh plane linear 0.0 0.0 1e-3"),
+                           check=False)
+        want = "keyword 'wall mesh plane': moving meshes (fix move/mesh) are not supported"
+        if code == 0 or want not in out:
+            lr.fail(f"expected a non-zero exit with ERROR '{want}', got exit {code}")
+        print("PASS: moving mesh refused")
+        return
     if mode.startswith("energy"):
         outside = mode == "energy-pp-from-outside-skin"
         s0, v0 = (9.1e-6, 1e-4) if outside else (1.5e-6, 0.0)

@@ -1,0 +1,56 @@
+#pragma once
+// The in-process transport of the pcdd coupling (issue 5): the CFD solver creates the LIGGGHTS
+// instance on its own MPI ranks, attaches a CfdInProcess object to it, and runs the DEM input;
+// `fix coupling/pcdd transport inprocess` calls that object instead of talking to a socket.
+//
+// Control flow (one program, one mpirun):
+//   solver:  lmp = new LAMMPS(argc, argv, dem_comm); register_styles(lmp);
+//            attach_in_process_cfd(lmp, &cfd); lmp->input->file("in.dem"); delete lmp;
+//   DEM run: fix coupling/pcdd at the start of each coupling step calls cfd.advance() with
+//            THIS RANK's particles, which runs one gas step and returns the gas data at those
+//            particles; after n DEM steps it calls cfd.exchanged() with the impulses; at the
+//            end of the fix, cfd.finalize().
+//
+// Every call is COLLECTIVE over the DEM instance's ranks (all ranks call it in step, each with
+// its own particles, possibly none). The CFD side moves each particle's data to the ranks that
+// own the cells it overlaps and back — no rank gathers every particle. In serial the data
+// pass through in order, so results are bitwise those of the socket transport.
+//
+// Errors: every method may throw pcdd::coupling::CouplingError (HandshakeMismatch for settings).
+// A throw on one rank must be a throw on all ranks (the CFD side agrees on the outcome
+// collectively), so that the fix can stop with an ERROR without hanging.
+#include <string>
+
+#include "pcdd/coupling/coupling_settings.hpp"
+#include "pcdd/coupling/exchange_data.hpp"
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace pcdd::liggghts {
+
+class CfdInProcess {
+ public:
+  virtual ~CfdInProcess() = default;
+  // Handshake: the DEM's settings (role "dem") in, the agreed settings out (the rules of
+  // pcdd::coupling::agree_settings). Called once, before the first advance().
+  virtual coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) = 0;
+  // One coupling step: this rank's particles at the start of the step (ids, x, v, d, ε_i).
+  // The gas advances by Δt_CFD; returns β, u and ∇p for the SAME particles in the SAME order.
+  virtual coupling::FluidAtParticles advance(const coupling::ParticleState& local) = 0;
+  // After the step's n DEM steps: the drag impulse each of this rank's particles received,
+  // including particles deleted during the step (ids in any order).
+  virtual void exchanged(const coupling::ExchangedMomentum& local) = 0;
+  // Orderly end of the DEM side (the fix is destroyed after its last coupling step).
+  virtual void finalize() = 0;
+  // The DEM side stops because of an error; the CFD side must not wait for more steps.
+  virtual void abort(const std::string& why) noexcept = 0;
+};
+
+// The CFD object of an instance (nullptr = none attached). The solver keeps ownership; it must
+// outlive the instance's fix coupling/pcdd (delete the LAMMPS instance first).
+void attach_in_process_cfd(LAMMPS_NS::LAMMPS* lmp, CfdInProcess* cfd);
+CfdInProcess* in_process_cfd(LAMMPS_NS::LAMMPS* lmp);
+
+}  // namespace pcdd::liggghts
