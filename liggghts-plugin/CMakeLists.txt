@@ -7,6 +7,9 @@ add_library(pcdd_liggghts SHARED
   src/fix_cohesion_hamaker.cpp
   src/fix_porosity_kernel.cpp
   src/fix_coupling_pcdd.cpp
+  src/fix_coupling_pcdd_checks.cpp
+  src/socket_cfd.cpp
+  src/in_process.cpp
   src/coupling_startup_checks.cpp
   src/fix_riser_feed.cpp)
 add_library(pcdd::liggghts ALIAS pcdd_liggghts)

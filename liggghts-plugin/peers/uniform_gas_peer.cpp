@@ -8,10 +8,9 @@
 //       [--porosity-source cell|kernel] [--cell-porosity EPS] [--pressure-gradient GX GY GZ]
 //       [--connect-timeout S] [--read-timeout S] [--write-endpoint FILE] [--report FILE]
 //
-// Each coupling step: β per particle from pcdd::make_drag_law(NAME) at the particle's slip
-// |u − v| and porosity (its kernel ε_i with porosity-source kernel; the uniform cell porosity,
-// default 1, with cell), the gas velocity and the pressure gradient; then it receives the
-// drag impulse each particle got and accumulates the momentum the gas receives (its negative).
+// Each coupling step: β, u and ∇p at every particle of the uniform gas (uniform_gas.hpp, the
+// physics shared with in-process CFD sides); then it receives the drag impulse each particle
+// got and accumulates the momentum the gas receives (its negative).
 // It prints the totals at the end (and writes them to --report FILE as `key value...` lines).
 // Exit status: 0 after an orderly goodbye, 1 on any coupling fault, 2 on bad arguments.
 #include <cmath>
@@ -21,27 +20,19 @@
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <unordered_map>
 
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/coupling/participant.hpp"
 #include "pcdd/coupling/socket_transport.hpp"
-#include "pcdd/drag_law.hpp"
 #include "pcdd/errors.hpp"
+#include "uniform_gas.hpp"
 
 namespace {
 
 struct Options {
   std::string endpoint;
-  double dt_cfd = 0.0;
   long steps = -1;
-  double u[3] = {0.0, 0.0, 0.0};
-  double grad_p[3] = {0.0, 0.0, 0.0};
-  double density = 1.28;
-  double viscosity = 1.7e-5;
-  std::string drag_law = "SchillerNaumann";
-  std::string porosity_source = "cell";
-  double cell_porosity = 1.0;
+  pcdd::peers::UniformGasOptions gas;
   pcdd::coupling::SocketOptions socket;
   std::string endpoint_file, report_file;
 };
@@ -82,26 +73,26 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--endpoint") o.endpoint = word(i, argc, argv, a);
-    else if (a == "--dt-cfd") o.dt_cfd = positive(i, argc, argv, a);
+    else if (a == "--dt-cfd") o.gas.dt_cfd = positive(i, argc, argv, a);
     else if (a == "--steps") {
       const double s = number(i, argc, argv, a);
       if (s < 1 || s != std::floor(s)) usage_error("option --steps must be a positive integer");
       o.steps = static_cast<long>(s);
     } else if (a == "--gas-velocity") {
-      for (double& c : o.u) c = number(i, argc, argv, a);
+      for (double& c : o.gas.u) c = number(i, argc, argv, a);
     } else if (a == "--pressure-gradient") {
-      for (double& c : o.grad_p) c = number(i, argc, argv, a);
-    } else if (a == "--density") o.density = positive(i, argc, argv, a);
-    else if (a == "--viscosity") o.viscosity = positive(i, argc, argv, a);
-    else if (a == "--drag-law") o.drag_law = word(i, argc, argv, a);
+      for (double& c : o.gas.grad_p) c = number(i, argc, argv, a);
+    } else if (a == "--density") o.gas.density = positive(i, argc, argv, a);
+    else if (a == "--viscosity") o.gas.viscosity = positive(i, argc, argv, a);
+    else if (a == "--drag-law") o.gas.drag_law = word(i, argc, argv, a);
     else if (a == "--porosity-source") {
-      o.porosity_source = word(i, argc, argv, a);
-      if (o.porosity_source != "cell" && o.porosity_source != "kernel")
+      o.gas.porosity_source = word(i, argc, argv, a);
+      if (o.gas.porosity_source != "cell" && o.gas.porosity_source != "kernel")
         usage_error("option --porosity-source must be 'cell' or 'kernel', got '" +
-                    o.porosity_source + "'");
+                    o.gas.porosity_source + "'");
     } else if (a == "--cell-porosity") {
-      o.cell_porosity = number(i, argc, argv, a);
-      if (!(o.cell_porosity > 0.0 && o.cell_porosity <= 1.0))
+      o.gas.cell_porosity = number(i, argc, argv, a);
+      if (!(o.gas.cell_porosity > 0.0 && o.gas.cell_porosity <= 1.0))
         usage_error("option --cell-porosity must be in (0, 1]");
     } else if (a == "--connect-timeout") o.socket.connect_timeout = positive(i, argc, argv, a);
     else if (a == "--read-timeout") o.socket.read_timeout = positive(i, argc, argv, a);
@@ -110,7 +101,7 @@ Options parse(int argc, char** argv) {
     else usage_error("unknown option '" + a + "'");
   }
   if (o.endpoint.empty()) usage_error("option --endpoint is missing");
-  if (o.dt_cfd <= 0.0) usage_error("option --dt-cfd is missing");
+  if (o.gas.dt_cfd <= 0.0) usage_error("option --dt-cfd is missing");
   if (o.steps < 1) usage_error("option --steps is missing");
   return o;
 }
@@ -119,22 +110,14 @@ Options parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  std::unique_ptr<pcdd::DragLaw> law;
+  std::unique_ptr<pcdd::peers::UniformGas> gas;
   try {
-    law = pcdd::make_drag_law(o.drag_law);
+    gas = std::make_unique<pcdd::peers::UniformGas>(o.gas);
   } catch (const std::exception& e) {
     usage_error(std::string("option --drag-law: ") + e.what());
   }
 
-  pcdd::coupling::CouplingSettings settings;
-  settings.role = "cfd";
-  settings.cfd_time_step = o.dt_cfd;
-  settings.drag_law = o.drag_law;
-  settings.porosity_source = o.porosity_source;
-
   std::unique_ptr<pcdd::coupling::Participant> peer;
-  double impulse[3] = {0.0, 0.0, 0.0};  // drag impulse the particles received, summed
-  long particles_last = 0;
   long steps_done = 0;
   try {
     pcdd::coupling::SocketListener listener(o.endpoint);
@@ -145,40 +128,14 @@ int main(int argc, char** argv) {
       std::rename(tmp.c_str(), o.endpoint_file.c_str());
     }
     std::cout << "uniform_gas_peer: listening at " << listener.endpoint() << std::endl;
-    peer = std::make_unique<pcdd::coupling::Participant>(settings, listener.accept(o.socket));
+    peer = std::make_unique<pcdd::coupling::Participant>(gas->settings(), listener.accept(o.socket));
     const auto& agreed = peer->handshake();
+    gas->use_agreed(agreed);
     std::cout << "uniform_gas_peer: coupled: DEM step " << agreed.dem_time_step << " s, "
               << peer->dem_steps_per_coupling() << " DEM steps per coupling step" << std::endl;
-    const bool kernel = agreed.porosity_source == "kernel";
     for (long step = 0; step < o.steps; ++step) {
-      const pcdd::coupling::ParticleState s = peer->receive_particle_state();
-      pcdd::coupling::FluidAtParticles f;
-      f.id = s.id;
-      f.beta.resize(s.size());
-      f.gas_velocity.resize(3 * s.size());
-      f.pressure_gradient.resize(3 * s.size());
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        double w2 = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const double w = o.u[k] - s.velocity[3 * i + k];
-          w2 += w * w;
-          f.gas_velocity[3 * i + k] = o.u[k];
-          f.pressure_gradient[3 * i + k] = o.grad_p[k];
-        }
-        const double eps = kernel ? s.porosity[i] : o.cell_porosity;
-        f.beta[i] = law->beta({eps, std::sqrt(w2), s.diameter[i], o.density, o.viscosity});
-      }
-      peer->send(f);
-      const pcdd::coupling::ExchangedMomentum m = peer->receive_exchanged_momentum();
-      std::unordered_map<std::int64_t, int> sent;
-      for (auto id : s.id) sent[id] = 1;
-      for (auto id : m.id)
-        if (!sent.count(id))
-          throw pcdd::coupling::ProtocolError("momentum for particle id " + std::to_string(id) +
-                                              ", which was not in the coupling step's state");
-      for (std::size_t i = 0; i < m.size(); ++i)
-        for (int k = 0; k < 3; ++k) impulse[k] += m.impulse[3 * i + k];
-      particles_last = static_cast<long>(s.size());
+      peer->send(gas->gas_at(peer->receive_particle_state()));
+      gas->add_momentum(peer->receive_exchanged_momentum());
       ++steps_done;
     }
     peer->finalize();
@@ -197,13 +154,9 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "particle_drag_impulse %.17g %.17g %.17g\ngas_momentum_received %.17g %.17g %.17g\n"
-                "coupling_steps %ld\nparticles %ld\n",
-                impulse[0], impulse[1], impulse[2], -impulse[0], -impulse[1], -impulse[2],
-                o.steps, particles_last);
-  std::cout << "uniform_gas_peer: done\n" << line << std::flush;
-  if (!o.report_file.empty()) std::ofstream(o.report_file) << line;
+  const std::string report =
+      pcdd::peers::uniform_gas_report(gas->particle_impulse(), o.steps, gas->particles_last());
+  std::cout << "uniform_gas_peer: done\n" << report << std::flush;
+  if (!o.report_file.empty()) std::ofstream(o.report_file) << report;
   return 0;
 }

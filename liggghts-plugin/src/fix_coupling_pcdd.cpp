@@ -1,50 +1,56 @@
 #include "fix_coupling_pcdd.h"
 
-// Time integration scheme (why the fix works in post_force and sets f as it does)
-// -------------------------------------------------------------------------------
+// Time integration scheme (why the fix works in post_force and end_of_step and sets f as it does)
+// -------------------------------------------------------------------------------------------
 // LIGGGHTS integrates with velocity Verlet: initial_integrate v += Δt/2 f/m, x += Δt v;
 // forces (pair, then the post_force fixes in the order they were defined); final_integrate
-// v += Δt/2 f/m. Seen from post_force, the velocity v_A there advances from one step to the
-// next by exactly Δt f/m (the two half kicks of the force set in this step). So if, at this
-// point, f is set to m (v_new − v_A)/Δt where v_new is the exact solution of
-//     m dv/dt = β (u − v) + F_o,   F_o = forces already in f + (−V_p ∇p),
-// over Δt from v_A (pcdd::analytic_drag_step), the particle follows the analytic solution
-// whatever Δt/τ is: no explicit β (u − v) force, which diverges for Δt > 2τ.
-// Each step is done as two analytic half steps around the step's time t_j (same result as
-// one full step when the gas data do not change), because:
-//  * the setup of a run only gives the first half kick of step 1 (its force is used once in
-//    initial_integrate), the last step of a run only its final_integrate half kick: there
-//    the fix does just the one half step that is applied, so every impulse it credits is one
-//    the particles really receive and v at the end of a run is the analytic value;
-//  * a coupling step ends at t_j: the impulse of the left half goes to the closing coupling
-//    step, the state at t_j (velocity after the left half) is sent, and the right half uses
-//    the new gas data.
+// v += Δt/2 f/m; end_of_step. The fix keeps the velocity on the analytic solution of
+//     m dv/dt = β (u − v) + F_o,   F_o = forces already in f + (−V_p ∇p)
+// (pcdd::analytic_drag_step, stable whatever Δt/τ is: no explicit β (u − v) force, which
+// diverges for Δt > 2τ). Each DEM step j is two analytic half steps around its time t_j, with
+// F_o of step j (the forces at x_j) held over both, as Verlet holds f over its two half kicks:
+//   post_force of step j: v_A (the velocity there, after the first half kick) → left half →
+//     v_j, the analytic velocity at t_j → right half → v_R. f is set to m (v_j − v_A)/(Δt/2)
+//     for final_integrate (which then gives v_j up to round-off); v_j and
+//     f_R = m (v_R − v_j)/(Δt/2) are kept per atom;
+//   end_of_step of step j: v = v_j exactly and f = f_R, so the next initial_integrate gives
+//     v_A of step j+1 = v_j + Δt/2 f_R/m (= v_R up to round-off) and x_{j+1} = x_j + Δt v_A.
+// END_OF_STEP runs after every fix's final_integrate, so the order of the integrator fixes
+// does not matter; fixes that add forces must come before this one (init() stops otherwise:
+// their force would be overwritten).
+// The state at the end of every step is therefore exactly (x_j, v_j), both fully determined
+// by the previous state: the setup of a run computes the right half from v_j exactly as the
+// uninterrupted run did at step j (same forces, same gas data), so a run split into two runs,
+// or stopped with write_restart and resumed with read_restart at a coupling-step boundary, is
+// bitwise the uninterrupted one. The setup of a run only gives the first half kick of its
+// step 1 (it does the right half only), the last step of a run only its final_integrate (left
+// half only): every impulse the fix credits is one the particles really receive.
+// A coupling step ends at t_j: the impulse of the left half goes to the closing coupling step,
+// the state at t_j (x_j, v_j) is sent, and the right half uses the new gas data.
 // The drag impulse of every half step, m Δv − F_o Δt/2, is summed per particle and sent to
 // the gas at the end of the coupling step, so the gas receives exactly minus what the
 // particles received (momentum conserved to round-off).
 
 #include <mpi.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <unordered_map>
 
 #include "atom.h"
 #include "comm.h"
-#include "coupling_startup_checks.h"
 #include "error.h"
-#include "force.h"
 #include "keyword_parsing.hpp"
 #include "memory.h"
 #include "modify.h"
 #include "pcdd/analytic_drag_step.hpp"
 #include "pcdd/coupling/coupling_error.hpp"
-#include "pcdd/coupling/participant.hpp"
-#include "pcdd/stability.hpp"
+#include "pcdd/coupling/coupling_settings.hpp"
+#include "pcdd/coupling/socket_transport.hpp"
+#include "pcdd_liggghts/in_process.hpp"
+#include "socket_cfd.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -55,42 +61,47 @@ namespace {
 
 constexpr const char* kStyle = "fix coupling/pcdd";
 constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kInProcessName = "the in-process CFD solver";
 
-// Value counts and displacements per rank for `per` values per atom; returns the total.
-int gatherv_layout(const std::vector<int>& counts, int per, std::vector<int>& n,
-                   std::vector<int>& displ) {
-  const int nprocs = static_cast<int>(counts.size());
-  n.assign(nprocs, 0);
-  displ.assign(nprocs, 0);
-  int total = 0;
-  for (int p = 0; p < nprocs; ++p) {
-    n[p] = counts[p] * per;
-    displ[p] = total;
-    total += n[p];
-  }
-  return total;
-}
-
-// Gathers `per` values per atom from every rank to rank 0 (counts are atoms per rank).
+// Sends each rank's values to the ranks in `dest` (one per item, `per` values per item) and
+// returns what this rank receives, in rank order (MPI_Alltoallv).
 template <class T>
-std::vector<T> gather_to_root(const std::vector<T>& mine, int per, const std::vector<int>& counts,
-                              MPI_Datatype type, MPI_Comm world, int me) {
-  std::vector<int> n, displ;
-  const int total = gatherv_layout(counts, per, n, displ);
-  std::vector<T> all(me == 0 ? total : 0);
-  MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), type, all.data(), n.data(),
-              displ.data(), type, 0, world);
-  return all;
+std::vector<T> route(const std::vector<T>& items, int per, const std::vector<int>& dest,
+                     MPI_Datatype type, MPI_Comm world, int nprocs) {
+  std::vector<int> send_n(nprocs, 0), send_displ(nprocs, 0), recv_n(nprocs), recv_displ(nprocs, 0);
+  for (int d : dest) send_n[d] += per;
+  for (int p = 1; p < nprocs; ++p) send_displ[p] = send_displ[p - 1] + send_n[p - 1];
+  std::vector<T> sorted(items.size());
+  std::vector<int> fill = send_displ;
+  for (std::size_t j = 0; j < dest.size(); ++j)
+    for (int k = 0; k < per; ++k) sorted[fill[dest[j]]++] = items[per * j + k];
+  MPI_Alltoall(send_n.data(), 1, MPI_INT, recv_n.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; ++p) recv_displ[p] = recv_displ[p - 1] + recv_n[p - 1];
+  std::vector<T> out(recv_displ[nprocs - 1] + recv_n[nprocs - 1]);
+  MPI_Alltoallv(sorted.data(), send_n.data(), send_displ.data(), type, out.data(), recv_n.data(),
+                recv_displ.data(), type, world);
+  return out;
 }
 
-std::vector<double> scatter_from_root(const std::vector<double>& all, int per,
-                                      const std::vector<int>& counts, int mine, MPI_Comm world) {
-  std::vector<int> n, displ;
-  gatherv_layout(counts, per, n, displ);
-  std::vector<double> out(static_cast<std::size_t>(mine) * per);
-  MPI_Scatterv(all.data(), n.data(), displ.data(), MPI_DOUBLE, out.data(), mine * per,
-               MPI_DOUBLE, 0, world);
-  return out;
+// The gas data the CFD side returned must be for the particles sent, in the same order.
+void check_reply(const coupling::ParticleState& sent, const coupling::FluidAtParticles& fl) {
+  if (fl.size() != sent.size() || fl.beta.size() != sent.size() ||
+      fl.gas_velocity.size() != 3 * sent.size() || fl.pressure_gradient.size() != 3 * sent.size())
+    throw coupling::ProtocolError("the CFD side returned gas data for " + std::to_string(fl.size()) +
+                                  " particles (beta " + std::to_string(fl.beta.size()) +
+                                  ", u " + std::to_string(fl.gas_velocity.size()) + "/3, grad p " +
+                                  std::to_string(fl.pressure_gradient.size()) + "/3) for " +
+                                  std::to_string(sent.size()) + " sent");
+  for (std::size_t j = 0; j < sent.size(); ++j) {
+    if (fl.id[j] != sent.id[j])
+      throw coupling::ProtocolError("the CFD side returned gas data for particle id " +
+                                    std::to_string(fl.id[j]) + " where particle id " +
+                                    std::to_string(sent.id[j]) + " was sent (same order expected)");
+    if (!(fl.beta[j] >= 0.0) || !std::isfinite(fl.beta[j]))
+      throw coupling::ProtocolError("the peer sent beta = " + std::to_string(fl.beta[j]) +
+                                    " for particle id " + std::to_string(sent.id[j]) +
+                                    " (must be finite and >= 0)");
+  }
 }
 
 }  // namespace
@@ -98,22 +109,28 @@ std::vector<double> scatter_from_root(const std::vector<double>& all, int per,
 FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   KeywordReader kw(error, kStyle, narg, arg, 3);
   bool have_transport = false;
+  std::string endpoint;
+  coupling::SocketOptions socket_options;
+  std::vector<std::string> socket_keywords;  // given, for the check against transport inprocess
   while (!kw.done()) {
     const std::string key = kw.keyword();
     if (key == "transport") {
       const std::string kind = kw.word("transport");
-      if (kind != "socket")
-        kw.fail("keyword 'transport' must be 'socket' (the in-process transport is created by "
-                "the coupled solver, not in an input script), got '" + kind + "'");
+      if (kind == "socket") transport_ = Transport::socket;
+      else if (kind == "inprocess") transport_ = Transport::inprocess;
+      else kw.fail("keyword 'transport' must be 'socket' or 'inprocess', got '" + kind + "'");
       have_transport = true;
     } else if (key == "endpoint") {
-      endpoint_ = kw.word("endpoint");
-      if (endpoint_.rfind("tcp:", 0) != 0 && endpoint_.rfind("unix:", 0) != 0)
-        kw.fail("keyword 'endpoint' expects tcp:HOST:PORT or unix:PATH, got '" + endpoint_ + "'");
+      endpoint = kw.word("endpoint");
+      if (endpoint.rfind("tcp:", 0) != 0 && endpoint.rfind("unix:", 0) != 0)
+        kw.fail("keyword 'endpoint' expects tcp:HOST:PORT or unix:PATH, got '" + endpoint + "'");
+      socket_keywords.push_back(key);
     } else if (key == "connect_timeout") {
-      socket_options_.connect_timeout = kw.positive("connect_timeout");
+      socket_options.connect_timeout = kw.positive("connect_timeout");
+      socket_keywords.push_back(key);
     } else if (key == "read_timeout") {
-      socket_options_.read_timeout = kw.positive("read_timeout");
+      socket_options.read_timeout = kw.positive("read_timeout");
+      socket_keywords.push_back(key);
     } else if (key == "porosity") {
       porosity_fix_id_ = kw.word("porosity");
       if (porosity_fix_id_.rfind("f_", 0) == 0) porosity_fix_id_ = porosity_fix_id_.substr(2);
@@ -152,18 +169,42 @@ FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
               "drag_law, porosity_source, check, impact_velocity, progress, progress_wall)");
     }
   }
-  if (!have_transport) kw.fail("keyword 'transport' is missing (transport socket)");
-  if (endpoint_.empty()) kw.fail("keyword 'endpoint' is missing (endpoint tcp:HOST:PORT or unix:PATH)");
+  if (!have_transport)
+    kw.fail("keyword 'transport' is missing (transport socket or transport inprocess)");
+  if (transport_ == Transport::socket) {
+    if (endpoint.empty())
+      kw.fail("keyword 'endpoint' is missing (endpoint tcp:HOST:PORT or unix:PATH)");
+  } else if (!socket_keywords.empty()) {
+    kw.fail("keyword '" + socket_keywords.front() +
+            "' applies to transport socket only (with transport inprocess the CFD side is in "
+            "this program: there is no endpoint and no time-out)");
+  }
   if (porosity_source_ == "kernel" && porosity_fix_id_.empty())
     kw.fail("porosity_source kernel needs keyword 'porosity' (the ID of a fix porosity/kernel)");
   if (!atom->radius_flag || !atom->rmass_flag)
     kw.fail("needs per-particle radius and mass (atom_style sphere or granular)");
+
+  if (transport_ == Transport::socket) {
+    socket_ = std::make_unique<SocketCfd>(world, endpoint, socket_options,
+                                          comm->me == 0 ? screen : nullptr);
+    cfd_ = socket_.get();
+    peer_name_ = endpoint;
+  } else {
+    cfd_ = in_process_cfd(lmp);
+    if (!cfd_)
+      kw.fail("transport inprocess needs a solver that creates the LIGGGHTS instance and "
+              "attaches its CFD side (e.g. pcddFoam with particleSource { type inProcess; }); "
+              "this LIGGGHTS instance has none (run by pcdd-liggghts or stock LIGGGHTS, use "
+              "transport socket)");
+    peer_name_ = kInProcessName;
+  }
 
   vector_flag = 1;
   size_vector = 4;
   global_freq = 1;
   extvector = 0;
   create_attribute = 1;  // particles created later get set_arrays(): no gas data yet
+  restart_global = 1;    // coupling-step count and total impulse (write_restart / restart)
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -171,42 +212,33 @@ FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
 }
 
 FixCouplingPcdd::~FixCouplingPcdd() {
-  // Orderly end of the coupled run: the open coupling step's momentum, then goodbye.
+  // Orderly end of the coupled run: the open coupling step's momentum, then goodbye. A
+  // destructor cannot stop with error->all: a failure aborts the MPI job after telling the
+  // CFD side.
   if (coupled_) {
+    if (have_interval_ && halves_done_ != 2 * steps_per_coupling_ && comm->me == 0)
+      error->warning(FLERR, "fix coupling/pcdd: the run ended inside a coupling step; its "
+                            "momentum so far is sent as the last coupling step");
     std::string why;
-    bool ok = true;
     if (have_interval_) {
-      if (halves_done_ != 2 * steps_per_coupling_ && comm->me == 0)
-        error->warning(FLERR, "fix coupling/pcdd: the run ended inside a coupling step; its "
-                              "momentum so far is sent as the last coupling step");
-      try {
-        send_momentum();
-      } catch (const coupling::CouplingError& e) {
-        ok = false;
-        why = e.what();
-      }
+      why = collective([this] { send_momentum(); });
     }
-    if (comm->me == 0 && participant_) {
-      try {
-        if (ok) participant_->finalize();
-      } catch (const coupling::CouplingError& e) {
-        ok = false;
-        why = e.what();
-      }
-      if (!ok) {
-        participant_->abort(why);
+    if (why.empty()) why = collective([this] { cfd_->finalize(); });
+    if (!why.empty()) {
+      cfd_->abort(why);
+      if (comm->me == 0) {
         if (screen) fprintf(screen, "ERROR: fix coupling/pcdd: %s\n", why.c_str());
         if (logfile) fprintf(logfile, "ERROR: fix coupling/pcdd: %s\n", why.c_str());
         fprintf(stderr, "ERROR: fix coupling/pcdd: %s\n", why.c_str());
-        MPI_Abort(MPI_COMM_WORLD, 1);
       }
+      MPI_Abort(MPI_COMM_WORLD, 1);
     }
   }
   atom->delete_callback(id, 0);
   memory->destroy(data_);
 }
 
-int FixCouplingPcdd::setmask() { return POST_FORCE; }
+int FixCouplingPcdd::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixCouplingPcdd::init() {
   if (!porosity_fix_id_.empty()) {
@@ -222,35 +254,44 @@ void FixCouplingPcdd::init() {
     fatal(error, std::string(kStyle) + ": the timestep changed after the handshake (" +
                      std::to_string(dem_dt_) + " s agreed, now " + std::to_string(update->dt) +
                      " s)");
-  // Forces added after this fix are not seen by the analytic drag step (they still act, but
-  // are not part of F_o): say which.
+  // Forces added after this fix would not be in F_o and would be overwritten when end_of_step
+  // sets the force of the next half kick: refuse them, naming the fix.
   int me_index = -1;
   for (int k = 0; k < modify->nfix; ++k)
     if (modify->fix[k] == this) me_index = k;
   for (int k = me_index + 1; k < modify->nfix; ++k)
-    if ((modify->fmask[k] & POST_FORCE) && comm->me == 0)
-      error->warning(FLERR, (std::string("fix coupling/pcdd: fix '") + modify->fix[k]->id +
-                             "' adds forces after it; define fix coupling/pcdd after every "
-                             "force fix so that its analytic drag step includes them").c_str());
+    if (modify->fmask[k] & POST_FORCE)
+      fatal(error, std::string(kStyle) + ": fix '" + modify->fix[k]->id + "' (style " +
+                       modify->fix[k]->style +
+                       ") changes forces (post_force) and is defined after fix coupling/pcdd '" +
+                       id + "': define every fix that adds or sets forces before it, so that "
+                       "its analytic drag step includes them");
 }
 
-void FixCouplingPcdd::check_status(bool ok, const std::string& message) {
-  int flag = ok ? 1 : 0;
-  MPI_Bcast(&flag, 1, MPI_INT, 0, world);
-  if (flag) return;
-  int len = static_cast<int>(message.size());
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  std::string text(message);
-  text.resize(len);
-  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world);
-  fail(text);
+std::string FixCouplingPcdd::collective(const std::function<void()>& call) {
+  std::string why;
+  try {
+    call();
+  } catch (const std::exception& e) {
+    why = e.what();
+    if (why.empty()) why = "the CFD side failed without a message";
+    // The in-process CFD side words its errors from its own point of view ("this side").
+    if (transport_ == Transport::inprocess) why = std::string(kInProcessName) + ": " + why;
+  }
+  // The lowest rank that failed tells the others (nprocs = none failed).
+  const int nprocs = comm->nprocs;
+  int mine = why.empty() ? nprocs : comm->me, first = nprocs;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == nprocs) return "";
+  int len = static_cast<int>(why.size());
+  MPI_Bcast(&len, 1, MPI_INT, first, world);
+  why.resize(len);
+  MPI_Bcast(&why[0], len, MPI_CHAR, first, world);
+  return why;
 }
 
 void FixCouplingPcdd::fail(const std::string& message) {
-  if (participant_) {
-    participant_->abort(message);
-    participant_.reset();
-  }
+  if (cfd_) cfd_->abort(message);
   coupled_ = false;
   fatal(error, std::string(kStyle) + ": " + message);
 }
@@ -261,32 +302,24 @@ void FixCouplingPcdd::handshake() {
   mine.dem_time_step = update->dt;
   mine.drag_law = drag_law_;
   mine.porosity_source = porosity_source_;
-  bool ok = true;
-  std::string why;
-  int n = 0, kernel = 0;
-  if (comm->me == 0) {
-    try {
-      if (screen) fprintf(screen, "fix coupling/pcdd: connecting to %s\n", endpoint_.c_str());
-      participant_ = std::make_unique<coupling::Participant>(
-          mine, coupling::SocketTransport::connect(endpoint_, socket_options_));
-      const coupling::CouplingSettings& agreed = participant_->handshake();
-      n = participant_->dem_steps_per_coupling();
-      kernel = agreed.porosity_source == "kernel";
-      if (screen)
-        fprintf(screen,
-                "fix coupling/pcdd: coupled with %s: drag law %s, porosity source %s, "
-                "CFD step %g s = %d DEM steps\n",
-                endpoint_.c_str(), agreed.drag_law.c_str(), agreed.porosity_source.c_str(),
-                agreed.cfd_time_step, n);
-    } catch (const coupling::CouplingError& e) {
-      ok = false;
-      why = e.what();
-    }
-  }
-  check_status(ok, why);
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
-  MPI_Bcast(&kernel, 1, MPI_INT, 0, world);
-  use_kernel_porosity_ = kernel != 0;
+  coupling::CouplingSettings agreed;
+  int n = 0;
+  const std::string why = collective([&] {
+    coupling::CouplingSettings theirs = cfd_->handshake(mine);
+    // The returned settings are the CFD side's agreed ones; checked again here by the same
+    // rules (its role field is ignored), which also gives n.
+    theirs.role = "cfd";
+    agreed = coupling::agree_settings(mine, theirs);
+    n = coupling::dem_steps_per_coupling(agreed.cfd_time_step, agreed.dem_time_step);
+  });
+  if (!why.empty()) fail(why);
+  if (comm->me == 0 && screen)
+    fprintf(screen,
+            "fix coupling/pcdd: coupled with %s: drag law %s, porosity source %s, "
+            "CFD step %g s = %d DEM steps\n",
+            peer_name_.c_str(), agreed.drag_law.c_str(), agreed.porosity_source.c_str(),
+            agreed.cfd_time_step, n);
+  use_kernel_porosity_ = agreed.porosity_source == "kernel";
   if (use_kernel_porosity_ && porosity_fix_id_.empty())
     fail("the peer uses porosity_source kernel, which needs keyword 'porosity' (the ID of a "
          "fix porosity/kernel)");
@@ -309,6 +342,21 @@ void FixCouplingPcdd::setup(int /*vflag*/) {
 void FixCouplingPcdd::post_force(int /*vflag*/) {
   // The last step of a run only gets the final_integrate half kick of its force.
   drag_step(true, update->ntimestep != update->laststep);
+}
+
+void FixCouplingPcdd::end_of_step() {
+  // The analytic state of this step (see the top of the file): after every final_integrate.
+  const int nlocal = atom->nlocal;
+  double** v = atom->v;
+  double** f = atom->f;
+  for (int i = 0; i < nlocal; ++i) {
+    double* row = data_[i];
+    if (row[kPending] == kNothing) continue;
+    for (int k = 0; k < 3; ++k) v[i][k] = row[kVx + k];
+    if (row[kPending] == kVelocityAndForce)
+      for (int k = 0; k < 3; ++k) f[i][k] = row[kFx + k];
+    row[kPending] = kNothing;
+  }
 }
 
 double FixCouplingPcdd::particle_mass(int i) const { return atom->rmass[i]; }
@@ -338,7 +386,6 @@ void FixCouplingPcdd::half_step(const std::vector<double>& force, std::vector<do
       total_impulse_[k] += s.drag_impulse;
     }
   }
-  ++halves_done_;
 }
 
 void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
@@ -352,30 +399,47 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
       v0[3 * i + k] = vel[3 * i + k] = v[i][k];
       force[3 * i + k] = f[i][k];
     }
+  const double h = 0.5 * update->dt;
 
-  if (left_half && have_interval_) {
+  if (left_half) {
+    // With no open coupling step (not reached in a run: every setup opens one) the particles
+    // have no gas data: the half step is then free motion under F_o.
     half_step(force, vel);
-    if (halves_done_ == 2 * steps_per_coupling_) {
-      try {
-        send_momentum();
-      } catch (const coupling::CouplingError& e) {
-        fail(e.what());
-      }
+    if (have_interval_) ++halves_done_;
+    if (have_interval_ && halves_done_ == 2 * steps_per_coupling_) {
+      const std::string why = collective([this] { send_momentum(); });
+      if (!why.empty()) fail(why);
       maybe_print_progress();
     }
+    // f for final_integrate (v_A → v_j up to round-off); end_of_step sets v_j exactly.
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      const double m = particle_mass(i);
+      double* row = data_[i];
+      for (int k = 0; k < 3; ++k) {
+        f[i][k] = m * (vel[3 * i + k] - v0[3 * i + k]) / h;
+        row[kVx + k] = vel[3 * i + k];
+      }
+      row[kPending] = kVelocity;
+    }
   }
-  if (right_half) {
-    if (!have_interval_) exchange_state(vel);
-    half_step(force, vel);
-  }
-
-  // The force that makes Verlet's kicks reproduce the analytic velocity change.
-  const double applied = (left_half ? 0.5 : 0.0) + (right_half ? 0.5 : 0.0);
-  const double dt = applied * update->dt;
+  if (!right_half) return;
+  if (!have_interval_) exchange_state(vel);
+  std::vector<double> v_left = vel;
+  half_step(force, vel);
+  ++halves_done_;
+  // The force of the next half kick: from setup it is the f initial_integrate uses; from
+  // post_force it is set at end_of_step, after this step's final_integrate.
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double m = particle_mass(i);
-    for (int k = 0; k < 3; ++k) f[i][k] = m * (vel[3 * i + k] - v0[3 * i + k]) / dt;
+    double* row = data_[i];
+    for (int k = 0; k < 3; ++k) {
+      const double f_right = m * (vel[3 * i + k] - v_left[3 * i + k]) / h;
+      if (left_half) row[kFx + k] = f_right;
+      else f[i][k] = f_right;
+    }
+    if (left_half) row[kPending] = kVelocityAndForce;
   }
 }
 
@@ -387,87 +451,37 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
   int missing = use_kernel_porosity_ && !eps && atom->nlocal > 0, any_missing = 0;
   MPI_Allreduce(&missing, &any_missing, 1, MPI_INT, MPI_MAX, world);
   if (any_missing) fail("keyword 'porosity': the fix has no per-atom values yet");
-  std::vector<int> local, tags;
-  std::vector<double> x, vel, diam, poro;
+  // This rank's particles of the group, in local order.
+  std::vector<int> local;
+  coupling::ParticleState s;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     local.push_back(i);
-    tags.push_back(atom->tag[i]);
+    s.id.push_back(atom->tag[i]);
     for (int k = 0; k < 3; ++k) {
-      x.push_back(atom->x[i][k]);
-      vel.push_back(velocity[3 * i + k]);
+      s.position.push_back(atom->x[i][k]);
+      s.velocity.push_back(velocity[3 * i + k]);
     }
-    diam.push_back(2.0 * atom->radius[i]);
-    poro.push_back(eps ? eps[i] : 1.0);
+    s.diameter.push_back(2.0 * atom->radius[i]);
+    s.porosity.push_back(eps ? eps[i] : 1.0);
   }
-  const int mine = static_cast<int>(local.size());
-  std::vector<int> counts(comm->nprocs);
-  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  MPI_Bcast(counts.data(), comm->nprocs, MPI_INT, 0, world);
-  const int me = comm->me;
-  const auto all_tags = gather_to_root(tags, 1, counts, MPI_INT, world, me);
-  const auto all_x = gather_to_root(x, 3, counts, MPI_DOUBLE, world, me);
-  const auto all_v = gather_to_root(vel, 3, counts, MPI_DOUBLE, world, me);
-  const auto all_d = gather_to_root(diam, 1, counts, MPI_DOUBLE, world, me);
-  const auto all_e = gather_to_root(poro, 1, counts, MPI_DOUBLE, world, me);
-
-  // Rank 0: send, receive, and put the reply in the order the particles were gathered.
-  std::vector<double> beta, u, grad;
-  bool ok = true;
-  std::string why;
-  if (me == 0) {
-    try {
-      coupling::ParticleState s;
-      s.id.assign(all_tags.begin(), all_tags.end());
-      s.position = all_x;
-      s.velocity = all_v;
-      s.diameter = all_d;
-      s.porosity = all_e;
-      participant_->send(s);
-      const coupling::FluidAtParticles fl = participant_->receive_fluid_at_particles();
-      std::unordered_map<std::int64_t, std::size_t> where;
-      for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
-      const std::size_t n = s.size();
-      beta.resize(n);
-      u.resize(3 * n);
-      grad.resize(3 * n);
-      for (std::size_t j = 0; j < n; ++j) {
-        const auto it = where.find(s.id[j]);
-        if (it == where.end())
-          throw coupling::ProtocolError("the peer sent no gas data for particle id " +
-                                        std::to_string(s.id[j]));
-        const std::size_t q = it->second;
-        if (!(fl.beta[q] >= 0.0) || !std::isfinite(fl.beta[q]))
-          throw coupling::ProtocolError("the peer sent beta = " + std::to_string(fl.beta[q]) +
-                                        " for particle id " + std::to_string(s.id[j]) +
-                                        " (must be finite and >= 0)");
-        beta[j] = fl.beta[q];
-        for (int k = 0; k < 3; ++k) {
-          u[3 * j + k] = fl.gas_velocity[3 * q + k];
-          grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
-        }
-      }
-    } catch (const coupling::CouplingError& e) {
-      ok = false;
-      why = e.what();
-      if (why.find("got 'goodbye'") != std::string::npos)
-        why += " (the peer ended the coupled run: it was given fewer coupling steps than this run "
-               "needs)";
-    }
-  }
-  check_status(ok, why);
-  const auto my_beta = scatter_from_root(beta, 1, counts, mine, world);
-  const auto my_u = scatter_from_root(u, 3, counts, mine, world);
-  const auto my_g = scatter_from_root(grad, 3, counts, mine, world);
-  for (int j = 0; j < mine; ++j) {
+  coupling::FluidAtParticles fl;
+  const std::string why = collective([&] {
+    fl = cfd_->advance(s);
+    check_reply(s, fl);
+  });
+  if (!why.empty()) fail(why);
+  const double me = comm->me;
+  for (std::size_t j = 0; j < local.size(); ++j) {
     double* row = data_[local[j]];
-    row[kBeta] = my_beta[j];
+    row[kBeta] = fl.beta[j];
     for (int k = 0; k < 3; ++k) {
-      row[kUx + k] = my_u[3 * j + k];
-      row[kGx + k] = my_g[3 * j + k];
+      row[kUx + k] = fl.gas_velocity[3 * j + k];
+      row[kGx + k] = fl.pressure_gradient[3 * j + k];
       row[kIx + k] = 0.0;
     }
     row[kHasData] = 1.0;
+    row[kSourceRank] = me;
   }
   have_interval_ = true;
   halves_done_ = 0;
@@ -475,40 +489,23 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
 }
 
 void FixCouplingPcdd::send_momentum() {
+  // Every particle that got gas data this coupling step (local now, or removed during it).
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
-  std::vector<int> tags;
-  std::vector<double> imp;
+  coupling::ExchangedMomentum m;
+  std::vector<int> source;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
-    tags.push_back(atom->tag[i]);
-    for (int k = 0; k < 3; ++k) imp.push_back(data_[i][kIx + k]);
+    m.id.push_back(atom->tag[i]);
+    for (int k = 0; k < 3; ++k) m.impulse.push_back(data_[i][kIx + k]);
+    source.push_back(static_cast<int>(data_[i][kSourceRank]));
   }
-  tags.insert(tags.end(), removed_tags_.begin(), removed_tags_.end());
-  imp.insert(imp.end(), removed_impulse_.begin(), removed_impulse_.end());
+  m.id.insert(m.id.end(), removed_tags_.begin(), removed_tags_.end());
+  m.impulse.insert(m.impulse.end(), removed_impulse_.begin(), removed_impulse_.end());
+  source.insert(source.end(), removed_source_.begin(), removed_source_.end());
   removed_tags_.clear();
   removed_impulse_.clear();
-  const int mine = static_cast<int>(tags.size());
-  std::vector<int> counts(comm->nprocs);
-  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  const auto all_tags = gather_to_root(tags, 1, counts, MPI_INT, world, comm->me);
-  const auto all_imp = gather_to_root(imp, 3, counts, MPI_DOUBLE, world, comm->me);
-  bool ok = true;
-  std::string why;
-  if (comm->me == 0) {
-    try {
-      coupling::ExchangedMomentum m;
-      m.id.assign(all_tags.begin(), all_tags.end());
-      m.impulse = all_imp;
-      participant_->send(m);
-    } catch (const coupling::CouplingError& e) {
-      ok = false;
-      why = e.what();
-    }
-  }
-  // From the destructor a failure is reported by the caller (no error->all there).
-  int flag = ok ? 1 : 0;
-  MPI_Bcast(&flag, 1, MPI_INT, 0, world);
+  removed_source_.clear();
   for (int i = 0; i < nlocal; ++i) {
     data_[i][kHasData] = 0.0;
     data_[i][kBeta] = 0.0;
@@ -517,160 +514,21 @@ void FixCouplingPcdd::send_momentum() {
   have_interval_ = false;
   halves_done_ = 0;
   ++coupling_steps_;
-  if (!flag) {
-    if (comm->me != 0) why = "the coupling peer was lost (see rank 0's message)";
-    throw coupling::CouplingError(why);
+  if (transport_ == Transport::inprocess && comm->nprocs > 1) {
+    // Back to the rank that passed the particle's state to the CFD side (particles move
+    // between DEM ranks within a coupling step): each rank's exchanged() then holds exactly
+    // the particles of its advance().
+    m.id = route(m.id, 1, source, MPI_INT64_T, world, comm->nprocs);
+    m.impulse = route(m.impulse, 3, source, MPI_DOUBLE, world, comm->nprocs);
   }
+  cfd_->exchanged(m);
 }
 
 void FixCouplingPcdd::particle_removed(int i) {
   if (data_[i][kHasData] == 0.0) return;
   removed_tags_.push_back(atom->tag[i]);
   for (int k = 0; k < 3; ++k) removed_impulse_.push_back(data_[i][kIx + k]);
-}
-
-// ---- Start-up checks and progress output -------------------------------------------------
-// Thresholds, as steps per time scale (time scale / DEM step); doc page "Start-up checks".
-namespace {
-// Contact: core's rule of 20 steps per contact time (pcdd/stability.hpp) is the advised limit.
-// Below 5 steps per contact (ω Δt > π/5 for the undamped spring) the contact force is sampled
-// too coarsely to give the set restitution and the step is only ~3x below velocity
-// Verlet's stability bound ω Δt = 2 (Δt = t_c/1.57): the stop limit.
-constexpr double kContactAdvisedSteps = kDefaultStepsPerTimeScale;
-constexpr double kContactStopSteps = 5.0;
-// vdW at H0: the stiffness is an attraction's (it pulls the gap shut, there is no oscillation
-// to resolve); what matters is the growth time 1/ω, ω = π / t_vdW. Advised ω Δt <= 1
-// (t_vdW/π per step), stop at ω Δt > 2 (t_vdW/(π/2)), the velocity-Verlet bound of a spring
-// of that stiffness.
-constexpr double kVdwAdvisedSteps = kPi;
-constexpr double kVdwStopSteps = kPi / 2.0;
-
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string g10(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-}  // namespace
-
-void FixCouplingPcdd::info(const std::string& line) const {
-  if (comm->me != 0) return;
-  if (screen) fprintf(screen, "%s\n", line.c_str());
-  if (logfile) fprintf(logfile, "%s\n", line.c_str());
-}
-
-void FixCouplingPcdd::check_limit(const std::string& limit, const std::string& symbol,
-                                  double time_scale, const std::string& how,
-                                  double advised_steps, double stop_steps,
-                                  const std::string& why_stop) {
-  const double dt = update->dt;
-  const double steps = time_scale / dt;
-  info(std::string(kStyle) + ": check " + limit + ": " + symbol + " = " + g10(time_scale) +
-       " s (" + how + "); DEM step " + g6(dt) + " s = " + symbol + "/" + g6(steps) +
-       " (advised <= " + symbol + "/" + g6(advised_steps) + ", stop limit " + symbol + "/" +
-       g6(stop_steps) + ")");
-  if (steps < stop_steps && check_mode_ == CheckMode::error)
-    fail("check error: the DEM step " + g6(dt) +
-                     " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
-                     g6(stop_steps) + " = " + g6(time_scale / stop_steps) + " s (" + symbol +
-                     " = " + g6(time_scale) + " s, " + why_stop +
-                     "); reduce the timestep, or use 'check warn' to run anyway");
-  if (steps < advised_steps && comm->me == 0) {
-    std::string text = std::string(kStyle) + ": the DEM step " + g6(dt) +
-                       " s exceeds the advised limit of the " + limit + ", " + symbol + "/" +
-                       g6(advised_steps) + " = " + g6(time_scale / advised_steps) + " s (" +
-                       symbol + " = " + g6(time_scale) + " s is resolved by " + g6(steps) +
-                       " steps)";
-    if (steps < stop_steps)
-      text += ", and its stop limit " + symbol + "/" + g6(stop_steps) + " (" + why_stop + ")";
-    error->warning(FLERR, text.c_str());
-  }
-}
-
-void FixCouplingPcdd::check_dem_step() {
-  if (check_mode_ == CheckMode::off) return;
-  bool found = false;
-  const double v_impact = impact_velocity_ > 0.0
-                              ? impact_velocity_
-                              : characteristic_velocity(lmp, 1.0, found);
-  const TimeScale contact = contact_time_scale(lmp, v_impact);
-  if (contact.available)
-    check_limit("contact time", "t_c", contact.value, contact.what, kContactAdvisedSteps,
-                kContactStopSteps,
-                "fewer than 5 steps per contact: the contact force is sampled too coarsely "
-                "and explicit integration nears its stability bound t_c/1.57");
-  else
-    info(std::string(kStyle) + ": check contact time: " + contact.note);
-  const TimeScale vdw = vdw_time_scale_at_h0(lmp);
-  if (vdw.available)
-    check_limit("van der Waals time scale at H0", "t_vdW", vdw.value, vdw.what,
-                kVdwAdvisedSteps, kVdwStopSteps,
-                "omega dt > 2 with omega = pi/t_vdW: the snap-in under the attraction at H0 "
-                "is not resolved");
-  else
-    info(std::string(kStyle) + ": check van der Waals time scale at H0: " + vdw.note);
-}
-
-void FixCouplingPcdd::check_relaxation_time() {
-  relaxation_checked_ = true;
-  if (check_mode_ == CheckMode::off) return;
-  // τ = m/β of every particle that has gas data; the shortest, and how many had β = 0.
-  double tau = std::numeric_limits<double>::infinity();
-  int no_drag = 0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
-    if (data_[i][kBeta] > 0.0)
-      tau = std::min(tau, relaxation_time_from_beta(particle_mass(i), data_[i][kBeta]));
-    else
-      ++no_drag;
-  }
-  double tau_all = tau;
-  int no_drag_all = 0;
-  MPI_Allreduce(&tau, &tau_all, 1, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(&no_drag, &no_drag_all, 1, MPI_INT, MPI_SUM, world);
-  if (!std::isfinite(tau_all)) {
-    info(std::string(kStyle) + ": check relaxation time: no particle has drag (beta = 0) in "
-                               "the first reply: not checked");
-    return;
-  }
-  const double dt_cfd = steps_per_coupling_ * update->dt;
-  info(std::string(kStyle) + ": check relaxation time: tau_min = " + g10(tau_all) +
-       " s (shortest m/beta, beta of the first reply" +
-       (no_drag_all ? ", " + std::to_string(no_drag_all) + " particles without drag" : "") +
-       "); coupling interval " + g6(dt_cfd) + " s = " + g6(dt_cfd / tau_all) +
-       " tau_min, DEM step " + g6(update->dt) + " s = " + g6(update->dt / tau_all) +
-       " tau_min (informative: the analytic drag step is stable for any step)");
-  if (dt_cfd > tau_all && comm->me == 0)
-    error->warning(FLERR, (std::string(kStyle) + ": the coupling interval " + g6(dt_cfd) +
-                           " s exceeds the shortest particle relaxation time tau_min = " +
-                           g6(tau_all) + " s: beta and u are held over the interval, so such "
-                           "particles reach their slip equilibrium within one interval and the "
-                           "gas learns of their response one interval late (the DEM side stays "
-                           "stable; the coupling is first order in the interval)").c_str());
-}
-
-void FixCouplingPcdd::maybe_print_progress() {
-  if (comm->me != 0 || (progress_every_ == 0 && progress_wall_ <= 0.0)) return;
-  const double now = MPI_Wtime();
-  const bool by_steps = progress_every_ > 0 && coupling_steps_ % progress_every_ == 0;
-  const bool by_wall = progress_wall_ > 0.0 && now - last_progress_wall_ >= progress_wall_;
-  if (!by_steps && !by_wall) return;
-  last_progress_wall_ = now;
-  const double wall = now - run_wall_start_;
-  const double done = static_cast<double>(update->ntimestep - update->firststep);
-  const double left = static_cast<double>(update->laststep - update->ntimestep);
-  const double eta = done > 0.0 ? wall * left / done : 0.0;
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "%s: progress: coupling step %ld, DEM step " BIGINT_FORMAT " of " BIGINT_FORMAT
-                ", simulated time %.9g s, wall time %.6g s, ETA %.6g s",
-                kStyle, coupling_steps_, update->ntimestep, update->laststep,
-                update->get_cur_time(), wall, eta);
-  info(line);
+  removed_source_.push_back(static_cast<int>(data_[i][kSourceRank]));
 }
 
 double FixCouplingPcdd::compute_vector(int i) {
@@ -680,6 +538,50 @@ double FixCouplingPcdd::compute_vector(int i) {
     return all;
   }
   return static_cast<double>(coupling_steps_);
+}
+
+// Global restart state: the completed coupling steps and the total drag impulse (f_cpl[1..4]
+// continue across a restart), and whether the file was written inside a coupling step. The
+// per-atom data of an open coupling step are not written: a coupled restart is meaningful only
+// at a coupling-step boundary, where there are none (the CFD side restarts at its own step).
+namespace {
+constexpr double kRestartLayout = 1.0;  // version of the list below
+constexpr int kRestartValues = 7;
+}  // namespace
+
+void FixCouplingPcdd::write_restart(FILE* fp) {
+  double impulse[3] = {0.0, 0.0, 0.0};
+  MPI_Reduce(total_impulse_, impulse, 3, MPI_DOUBLE, MPI_SUM, 0, world);
+  if (have_interval_ && comm->me == 0)
+    error->warning(FLERR, (std::string(kStyle) + ": restart file written inside a coupling step (" +
+                           std::to_string(halves_done_ / 2) + " of " +
+                           std::to_string(steps_per_coupling_) +
+                           " DEM steps done): its gas data are not in the file, so a run resumed "
+                           "from it starts a new coupling step there and is not the uninterrupted "
+                           "run; write restart files after a whole number of coupling steps").c_str());
+  if (comm->me != 0) return;
+  const double list[kRestartValues] = {kRestartLayout, static_cast<double>(coupling_steps_),
+                                       impulse[0], impulse[1], impulse[2],
+                                       have_interval_ ? 1.0 : 0.0,
+                                       static_cast<double>(halves_done_)};
+  const int size = kRestartValues * static_cast<int>(sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), kRestartValues, fp);
+}
+
+void FixCouplingPcdd::restart(char* buf) {
+  const double* list = reinterpret_cast<const double*>(buf);
+  if (list[0] != kRestartLayout)
+    fatal(error, std::string(kStyle) + ": the restart file holds the state of another version "
+                                       "of this fix (layout " + std::to_string(list[0]) +
+                     ", expected " + std::to_string(kRestartLayout) + ")");
+  coupling_steps_ = static_cast<long>(list[1]);
+  // The totals so far belong to rank 0's share (f_cpl sums the shares of all ranks).
+  for (int k = 0; k < 3; ++k) total_impulse_[k] = comm->me == 0 ? list[2 + k] : 0.0;
+  if (list[5] != 0.0 && comm->me == 0)
+    error->warning(FLERR, (std::string(kStyle) + ": the restart file was written inside a "
+                           "coupling step: this run starts a new coupling step at its first "
+                           "step, so it is not the continuation of the uninterrupted run").c_str());
 }
 
 void FixCouplingPcdd::grow_arrays(int nmax) { memory->grow(data_, nmax, kColumns, "coupling/pcdd:data"); }

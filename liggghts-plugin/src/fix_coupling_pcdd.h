@@ -2,31 +2,35 @@
 // fix ID group coupling/pcdd transport socket endpoint EP [connect_timeout T] [read_timeout T]
 //     [porosity FIX_ID] [drag_law NAME] [porosity_source cell|kernel]
 //     [check warn|error|off] [impact_velocity V] [progress N|off] [progress_wall T|off]
+// fix ID group coupling/pcdd transport inprocess [porosity ...] [drag_law ...] ...
 //
-// The DEM participant of a pcdd CFD-DEM coupling (pcdd::coupling::Participant). Every
-// coupling step (n = Δt_CFD/Δt_DEM DEM steps, agreed at the handshake) it sends the state of
-// the group's particles, receives β, u and ∇p at each particle, applies drag analytically in
-// every DEM step (pcdd::analytic_drag_step, stable for any Δt/τ) plus −V_p ∇p, and returns
-// each particle's drag impulse over the coupling step. Rank 0 talks to the peer; particle
-// data are gathered to it and the replies scattered back (first-step MPI scheme).
+// The DEM participant of a pcdd CFD-DEM coupling. Every coupling step (n = Δt_CFD/Δt_DEM DEM
+// steps, agreed at the handshake) it passes the state of the group's particles to the CFD side,
+// gets β, u and ∇p at each particle, applies drag analytically in every DEM step
+// (pcdd::analytic_drag_step, stable for any Δt/τ) plus −V_p ∇p, and returns each particle's
+// drag impulse over the coupling step. The CFD side is a CfdInProcess (pcdd_liggghts/in_process.hpp):
+//   transport socket: SocketCfd (socket_cfd.h), rank 0 talks to a CFD program over a socket,
+//     particle data gathered to it and the replies scattered back;
+//   transport inprocess: the object the solver that created this LIGGGHTS instance attached
+//     (pcdd::liggghts::attach_in_process_cfd); each rank passes its own particles, no gather.
+// The velocity state is exact and restart-invariant (the scheme at the top of the .cpp).
 // Global vector: [1..3] total drag impulse applied to the particles [N s], [4] coupling
-// steps exchanged. At start-up it checks the DEM step against the contact time and the vdW
-// time scale at H0, and the coupling interval against the particle relaxation time
-// (coupling_startup_checks.h); long runs print progress lines (simulated time, wall time, ETA).
+// steps exchanged (both kept in restart files). At start-up it checks the DEM step against the
+// contact time and the vdW time scale at H0, and the coupling interval against the particle
+// relaxation time (fix_coupling_pcdd_checks.cpp); long runs print progress lines.
 // Doc: liggghts-plugin/doc/fix_coupling_pcdd.txt
+#include <cstdint>
+#include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "fix.h"
-#include "pcdd/coupling/socket_transport.hpp"
-
-namespace pcdd::coupling {
-class Participant;
-struct ParticleState;
-}  // namespace pcdd::coupling
 
 namespace pcdd::liggghts {
+
+class CfdInProcess;
 
 class FixCouplingPcdd : public LAMMPS_NS::Fix {
  public:
@@ -37,7 +41,10 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void init() override;
   void setup(int vflag) override;
   void post_force(int vflag) override;
+  void end_of_step() override;
   double compute_vector(int i) override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
@@ -51,15 +58,25 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void particle_removed(int i);
 
  private:
-  // Per-atom columns of data_: the gas data of the current coupling step and the drag
-  // impulse accumulated over it. They travel with the atoms between ranks.
-  enum Column { kBeta, kUx, kUy, kUz, kGx, kGy, kGz, kIx, kIy, kIz, kHasData, kColumns };
+  // Per-atom columns of data_: the gas data of the current coupling step, the drag impulse
+  // accumulated over it and the rank that passed the particle's state to the CFD side (they
+  // travel with the atoms between ranks); and, from post_force to end_of_step of one step, the
+  // analytic velocity at the step's time (kV*) and the force for the next step's first half
+  // kick (kF*), kPending = what end_of_step sets.
+  enum Column {
+    kBeta, kUx, kUy, kUz, kGx, kGy, kGz, kIx, kIy, kIz, kHasData, kSourceRank,
+    kVx, kVy, kVz, kFx, kFy, kFz, kPending, kColumns
+  };
+  enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
 
   void handshake();
   void drag_step(bool left_half, bool right_half);
   void half_step(const std::vector<double>& force, std::vector<double>& velocity);
   void exchange_state(const std::vector<double>& velocity);
   void send_momentum();
+  // Runs `call` (a CFD call) on every rank; "" if it succeeded on all ranks, else the message
+  // of the lowest rank where it threw (the same on every rank).
+  std::string collective(const std::function<void()>& call);
   // Start-up checks (after the handshake): DEM step vs contact time and vdW time scale.
   void check_dem_step();
   // After the first reply: coupling interval vs the shortest relaxation time m/β.
@@ -72,12 +89,14 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void maybe_print_progress();
   double particle_mass(int i) const;
   const double* porosity_values() const;
-  // Rank 0's outcome of a peer interaction, broadcast so that every rank stops together.
-  void check_status(bool ok, const std::string& message);
+  // Every rank: tells the CFD side why this side stops, then ERROR.
   [[noreturn]] void fail(const std::string& message);
 
-  std::string endpoint_;
-  coupling::SocketOptions socket_options_;
+  enum class Transport { socket, inprocess };
+  Transport transport_ = Transport::socket;
+  std::unique_ptr<CfdInProcess> socket_;  // transport socket: owned here
+  CfdInProcess* cfd_ = nullptr;           // the CFD side (socket_, or the solver's object)
+  std::string peer_name_;                 // for messages: the endpoint or "the in-process CFD solver"
   std::string porosity_fix_id_;
   std::string drag_law_;         // "" = learn from the peer
   std::string porosity_source_;  // "" = learn from the peer
@@ -90,7 +109,6 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   double run_wall_start_ = 0.0;   // MPI_Wtime at the setup of the current run
   double last_progress_wall_ = 0.0;
 
-  std::unique_ptr<coupling::Participant> participant_;  // rank 0 only
   bool coupled_ = false;
   double dem_dt_ = 0.0;
   int steps_per_coupling_ = 0;
@@ -102,8 +120,9 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   double total_impulse_[3] = {0.0, 0.0, 0.0};  // this rank's share, all steps so far
 
   double** data_ = nullptr;
-  std::vector<int> removed_tags_;        // particles deleted during the open coupling step
-  std::vector<double> removed_impulse_;  // and their drag impulses (3 per particle)
+  std::vector<std::int64_t> removed_tags_;  // particles deleted during the open coupling step,
+  std::vector<double> removed_impulse_;     // their drag impulses (3 per particle)
+  std::vector<int> removed_source_;         // and the ranks that sent their state
 };
 
 }  // namespace pcdd::liggghts

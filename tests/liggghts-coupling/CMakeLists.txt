@@ -1,7 +1,10 @@
 # Coupled runs of pcdd-liggghts (fix coupling/pcdd) with the mesh-free CFD peer
-# uniform_gas_peer over UNIX and TCP sockets, and the riser particle feed (fix riser/feed).
+# uniform_gas_peer over UNIX and TCP sockets, the in-process transport (pcdd_in_process_gas:
+# LIGGGHTS created by the program, a uniform-gas CFD side attached), restart equality, and the
+# riser particle feed (fix riser/feed).
 # Checks: RK4 ODE + Schiller-Naumann terminal velocity, momentum conservation, stock LIGGGHTS;
-# start-up checks against contact-time / vdW / relaxation-time values computed independently.
+# start-up checks against contact-time / vdW / relaxation-time values computed independently;
+# the other transport, process count or an uninterrupted run for equality.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_inputs ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -47,8 +50,13 @@ function(pcdd_coupling_bad_input name fixline expected)
 endfunction()
 set(_cpl "fix cpl all coupling/pcdd")
 set(_ep "endpoint unix:/tmp/pcdd-no-such-peer.sock")
-pcdd_coupling_bad_input(coupling.transport_missing "${_cpl} ${_ep}" "keyword 'transport' is missing")
-pcdd_coupling_bad_input(coupling.transport_misspelled "${_cpl} transport sockets ${_ep}" "keyword 'transport' must be 'socket'")
+pcdd_coupling_bad_input(coupling.transport_missing "${_cpl} ${_ep}" "keyword 'transport' is missing (transport socket or transport inprocess)")
+pcdd_coupling_bad_input(coupling.transport_misspelled "${_cpl} transport sockets ${_ep}" "keyword 'transport' must be 'socket' or 'inprocess'")
+pcdd_coupling_bad_input(coupling.inprocess_without_solver "${_cpl} transport inprocess" "transport inprocess needs a solver that creates the LIGGGHTS instance")
+pcdd_coupling_bad_input(coupling.inprocess_with_endpoint "${_cpl} transport inprocess ${_ep}" "keyword 'endpoint' applies to transport socket only")
+pcdd_coupling_bad_input(coupling.inprocess_with_read_timeout "${_cpl} transport inprocess read_timeout 5" "keyword 'read_timeout' applies to transport socket only")
+# A force fix defined after fix coupling/pcdd (two commands through one `if`).
+pcdd_coupling_bad_input(coupling.force_fix_after "if \"1 > 0\" then \"${_cpl} transport socket ${_ep}\" \"fix late all gravity 9.81 vector 0 0 -1\"" "fix 'late' (style gravity) changes forces (post_force) and is defined after fix coupling/pcdd")
 pcdd_coupling_bad_input(coupling.endpoint_missing "${_cpl} transport socket" "keyword 'endpoint' is missing")
 pcdd_coupling_bad_input(coupling.endpoint_no_value "${_cpl} transport socket endpoint" "keyword 'endpoint' needs a value")
 pcdd_coupling_bad_input(coupling.endpoint_malformed "${_cpl} transport socket endpoint 127.0.0.1:5000" "keyword 'endpoint' expects tcp:HOST:PORT or unix:PATH")
@@ -84,3 +92,24 @@ pcdd_coupling_bad_input(feed.area_negative "${_feed} outlet 1.8e-3 feed 1e-4 3e-
 pcdd_coupling_bad_input(feed.velocity_short "${_feed} outlet 1.8e-3 feed 1e-4 3e-4 velocity 0 1" "keyword 'velocity' needs a value")
 pcdd_coupling_bad_input(feed.file_unwritable "${_feed} outlet 1.8e-3 feed 1e-4 3e-4 file /nonexistent-dir/flux.dat" "keyword 'file': cannot open")
 pcdd_coupling_bad_input(feed.keyword_misspelled "${_feed} outlett 1.8e-3 feed 1e-4 3e-4" "unknown keyword 'outlett'")
+
+# The in-process transport: a program that creates LIGGGHTS itself and attaches a uniform-gas
+# CFD side (the physics of uniform_gas_peer); compared with the socket transport (bitwise in
+# serial), on 2 ranks, restart equality, bad input.
+add_executable(pcdd_in_process_gas in_process_gas.cpp)
+target_link_libraries(pcdd_in_process_gas PRIVATE pcdd_liggghts pcdd_uniform_gas pcdd::coupling
+  LIGGGHTS::LIGGGHTS pcdd_warnings)
+set(_gas $<TARGET_FILE:pcdd_in_process_gas>)
+set(_inproc ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/in_process_check.py)
+foreach(mode serial-vs-socket mpi no-cfd mismatch-drag-law advance-throws advance-throws-one-rank)
+  pcdd_coupling_test(in_process.${mode} ${_inproc} ${mode} ${_gas} ${_inputs} ${_work}/in_process_${mode}
+    ${_pcdd} ${_peer})
+endforeach()
+set_tests_properties(liggghts_coupling.in_process.mpi liggghts_coupling.in_process.advance-throws-one-rank
+  PROPERTIES PROCESSORS 2)
+
+# Restart equality: run 800 = run 400 + write_restart | read_restart + run 400, bitwise, for
+# both transports; a restart inside a coupling step warns.
+set(_restart ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py)
+pcdd_coupling_test(restart_socket ${_restart} socket ${_pcdd} ${_peer} ${_inputs} ${_work}/restart_socket)
+pcdd_coupling_test(restart_inprocess ${_restart} inprocess ${_gas} ${_inputs} ${_work}/restart_inprocess)

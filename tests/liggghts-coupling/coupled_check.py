@@ -322,8 +322,9 @@ def momentum_mpi():
 
 def two_runs():
     """The run boundary: 1600 steps as runs of 404 + 1196 (the boundary inside a coupling step)
-    give the same particle and gas momenta as one run (to round-off: the setup of the second run
-    and the last step of the first each do one of the two analytic half steps)."""
+    give bitwise the same particle and gas momenta as one run: the state at the end of every
+    step is the exact analytic one, and the setup of the second run repeats the right half step
+    the uninterrupted run did at step 404 from it (the gas data stay in the fix)."""
     rows1, rep1, _ = momentum_run("one_run", 1)
     rows2, rep2, _ = momentum_run("two_runs", 1, split=404)
     a, b = rep1["gas_momentum_received"], rep2["gas_momentum_received"]
@@ -334,9 +335,9 @@ def two_runs():
     if rows2[-1]["Step"] != 1600 or rows2[-1]["cpl[4]"] != 200:
         fail(f"the split run ended at step {rows2[-1]['Step']} after {rows2[-1]['cpl[4]']} coupling steps")
     print(f"one run vs 404 + 1196: gas momentum relative difference {err_gas:.2e}, particle "
-          f"momentum {err_p:.2e} (limit 1e-12)")
-    if err_gas > 1e-12 or err_p > 1e-12:
-        fail("splitting the run changes the result beyond round-off")
+          f"momentum {err_p:.2e} (must be 0: bitwise)")
+    if a != b or pa != pb:
+        fail("splitting the run changes the result (it must be bitwise the same)")
 
 
 def wait_coupled(path, timeout=30):

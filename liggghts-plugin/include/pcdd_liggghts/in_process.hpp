@@ -18,7 +18,25 @@
 //
 // Errors: every method may throw pcdd::coupling::CouplingError (HandshakeMismatch for settings).
 // A throw on one rank must be a throw on all ranks (the CFD side agrees on the outcome
-// collectively), so that the fix can stop with an ERROR without hanging.
+// collectively), so that the fix can stop with an ERROR without hanging. (The fix also agrees on
+// the outcome of each call over its ranks, so a throw on some ranks only still stops every rank,
+// provided no rank is left waiting inside a collective operation of the CFD side.) After a throw
+// the fix calls abort(why) on every rank and stops with LIGGGHTS' error->all (every rank exits
+// with status 1); from its destructor (finalize failing) it calls abort(why) and MPI_Abort.
+//
+// When the calls happen (fix_coupling_pcdd.cpp has the time scheme):
+//   handshake  once, in the setup of the first run that has the fix;
+//   advance    at the start of each coupling step: in the setup of a run when no coupling step is
+//              open, else in post_force of the DEM step that closes the previous one, right after
+//              its exchanged(); the state is the one at that time (x_j, v_j);
+//   exchanged  after the coupling step's n DEM steps; the impulses of the particles THIS RANK
+//              passed to the step's advance() (the fix returns each impulse to that rank, though
+//              particles move between DEM ranks within a step), any order, including particles
+//              deleted during the step; particles created during it get no gas data and are not
+//              in it. A run that ends inside a coupling step: exchanged() with the impulses so far
+//              (with a warning) just before finalize();
+//   finalize   in the fix's destructor (the instance deleted, `clear` or `unfix`), if the
+//              handshake succeeded.
 #include <string>
 
 #include "pcdd/coupling/coupling_settings.hpp"
@@ -34,7 +52,8 @@ class CfdInProcess {
  public:
   virtual ~CfdInProcess() = default;
   // Handshake: the DEM's settings (role "dem") in, the agreed settings out (the rules of
-  // pcdd::coupling::agree_settings). Called once, before the first advance().
+  // pcdd::coupling::agree_settings). Called once, before the first advance(). The fix checks the
+  // result against its own settings by the same rules (the role field is ignored).
   virtual coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) = 0;
   // One coupling step: this rank's particles at the start of the step (ids, x, v, d, ε_i).
   // The gas advances by Δt_CFD; returns β, u and ∇p for the SAME particles in the SAME order.

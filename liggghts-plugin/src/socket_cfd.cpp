@@ -1,0 +1,199 @@
+#include "socket_cfd.h"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/coupling/participant.hpp"
+
+namespace pcdd::liggghts {
+namespace {
+
+// Value counts and displacements per rank for `per` values per atom; returns the total.
+int gatherv_layout(const std::vector<int>& counts, int per, std::vector<int>& n,
+                   std::vector<int>& displ) {
+  const int nprocs = static_cast<int>(counts.size());
+  n.assign(nprocs, 0);
+  displ.assign(nprocs, 0);
+  int total = 0;
+  for (int p = 0; p < nprocs; ++p) {
+    n[p] = counts[p] * per;
+    displ[p] = total;
+    total += n[p];
+  }
+  return total;
+}
+
+MPI_Datatype mpi_type(const double*) { return MPI_DOUBLE; }
+MPI_Datatype mpi_type(const std::int64_t*) { return MPI_INT64_T; }
+
+// Gathers `per` values per atom from every rank to rank 0 (counts are atoms per rank).
+template <class T>
+std::vector<T> gather_to_root(const std::vector<T>& mine, int per, const std::vector<int>& counts,
+                              MPI_Comm world, int me) {
+  std::vector<int> n, displ;
+  const int total = gatherv_layout(counts, per, n, displ);
+  std::vector<T> all(me == 0 ? total : 0);
+  MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), mpi_type(mine.data()), all.data(),
+              n.data(), displ.data(), mpi_type(mine.data()), 0, world);
+  return all;
+}
+
+std::vector<double> scatter_from_root(const std::vector<double>& all, int per,
+                                      const std::vector<int>& counts, int mine, MPI_Comm world) {
+  std::vector<int> n, displ;
+  gatherv_layout(counts, per, n, displ);
+  std::vector<double> out(static_cast<std::size_t>(mine) * per);
+  MPI_Scatterv(all.data(), n.data(), displ.data(), MPI_DOUBLE, out.data(), mine * per,
+               MPI_DOUBLE, 0, world);
+  return out;
+}
+
+std::vector<int> counts_on_root(int mine, MPI_Comm world, int nprocs) {
+  std::vector<int> counts(nprocs);
+  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  return counts;
+}
+
+}  // namespace
+
+SocketCfd::SocketCfd(MPI_Comm world, std::string endpoint, coupling::SocketOptions options,
+                     FILE* screen)
+    : world_(world), endpoint_(std::move(endpoint)), options_(options), screen_(screen) {
+  MPI_Comm_rank(world_, &me_);
+  MPI_Comm_size(world_, &nprocs_);
+}
+
+SocketCfd::~SocketCfd() = default;
+
+void SocketCfd::agree(bool ok, const std::string& why) const {
+  int flag = ok ? 1 : 0;
+  MPI_Bcast(&flag, 1, MPI_INT, 0, world_);
+  if (flag) return;
+  int len = static_cast<int>(why.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, world_);
+  std::string text(why);
+  text.resize(len);
+  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world_);
+  throw coupling::CouplingError(text);
+}
+
+coupling::CouplingSettings SocketCfd::handshake(const coupling::CouplingSettings& dem) {
+  bool ok = true;
+  std::string why;
+  std::vector<std::uint8_t> agreed;
+  if (me_ == 0) {
+    try {
+      if (screen_) fprintf(screen_, "fix coupling/pcdd: connecting to %s\n", endpoint_.c_str());
+      participant_ = std::make_unique<coupling::Participant>(
+          dem, coupling::SocketTransport::connect(endpoint_, options_));
+      agreed = coupling::encode_settings(participant_->handshake());
+    } catch (const coupling::CouplingError& e) {
+      ok = false;
+      why = e.what();
+    }
+  }
+  agree(ok, why);
+  int size = static_cast<int>(agreed.size());
+  MPI_Bcast(&size, 1, MPI_INT, 0, world_);
+  agreed.resize(size);
+  MPI_Bcast(agreed.data(), size, MPI_UNSIGNED_CHAR, 0, world_);
+  return coupling::decode_settings(agreed);
+}
+
+coupling::FluidAtParticles SocketCfd::advance(const coupling::ParticleState& local) {
+  const int mine = static_cast<int>(local.size());
+  std::vector<int> counts = counts_on_root(mine, world_, nprocs_);
+  MPI_Bcast(counts.data(), nprocs_, MPI_INT, 0, world_);
+  coupling::ParticleState s;
+  s.id = gather_to_root(local.id, 1, counts, world_, me_);
+  s.position = gather_to_root(local.position, 3, counts, world_, me_);
+  s.velocity = gather_to_root(local.velocity, 3, counts, world_, me_);
+  s.diameter = gather_to_root(local.diameter, 1, counts, world_, me_);
+  s.porosity = gather_to_root(local.porosity, 1, counts, world_, me_);
+
+  // Rank 0: send, receive, and put the reply in the order the particles were gathered.
+  std::vector<double> beta, u, grad;
+  bool ok = true;
+  std::string why;
+  if (me_ == 0) {
+    try {
+      participant_->send(s);
+      const coupling::FluidAtParticles fl = participant_->receive_fluid_at_particles();
+      std::unordered_map<std::int64_t, std::size_t> where;
+      for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
+      const std::size_t n = s.size();
+      beta.resize(n);
+      u.resize(3 * n);
+      grad.resize(3 * n);
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto it = where.find(s.id[j]);
+        if (it == where.end())
+          throw coupling::ProtocolError("the peer sent no gas data for particle id " +
+                                        std::to_string(s.id[j]));
+        const std::size_t q = it->second;
+        beta[j] = fl.beta[q];
+        for (int k = 0; k < 3; ++k) {
+          u[3 * j + k] = fl.gas_velocity[3 * q + k];
+          grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
+        }
+      }
+    } catch (const coupling::CouplingError& e) {
+      ok = false;
+      why = e.what();
+      if (why.find("got 'goodbye'") != std::string::npos)
+        why += " (the peer ended the coupled run: it was given fewer coupling steps than this run "
+               "needs)";
+    }
+  }
+  agree(ok, why);
+  coupling::FluidAtParticles out;
+  out.id = local.id;
+  out.beta = scatter_from_root(beta, 1, counts, mine, world_);
+  out.gas_velocity = scatter_from_root(u, 3, counts, mine, world_);
+  out.pressure_gradient = scatter_from_root(grad, 3, counts, mine, world_);
+  return out;
+}
+
+void SocketCfd::exchanged(const coupling::ExchangedMomentum& local) {
+  const std::vector<int> counts = counts_on_root(static_cast<int>(local.size()), world_, nprocs_);
+  coupling::ExchangedMomentum m;
+  m.id = gather_to_root(local.id, 1, counts, world_, me_);
+  m.impulse = gather_to_root(local.impulse, 3, counts, world_, me_);
+  bool ok = true;
+  std::string why;
+  if (me_ == 0) {
+    try {
+      participant_->send(m);
+    } catch (const coupling::CouplingError& e) {
+      ok = false;
+      why = e.what();
+    }
+  }
+  agree(ok, why);
+}
+
+void SocketCfd::finalize() {
+  bool ok = true;
+  std::string why;
+  if (me_ == 0 && participant_) {
+    try {
+      participant_->finalize();
+    } catch (const coupling::CouplingError& e) {
+      ok = false;
+      why = e.what();
+    }
+  }
+  agree(ok, why);
+}
+
+void SocketCfd::abort(const std::string& why) noexcept {
+  if (!participant_) return;
+  participant_->abort(why);
+  participant_.reset();
+}
+
+}  // namespace pcdd::liggghts

@@ -1,0 +1,48 @@
+#pragma once
+// The socket transport of fix coupling/pcdd seen through the in-process interface
+// (pcdd_liggghts/in_process.hpp), so that the fix has one exchange path for both transports.
+// Rank 0 is the pcdd::coupling::Participant that talks to the CFD program: each call gathers the
+// ranks' particles to rank 0 (MPI_Gatherv, rank order), exchanges with the peer, and scatters the
+// reply back (matched by particle ID, so every rank gets the data of ITS particles in ITS order).
+// Every call is collective; a fault on rank 0 is broadcast, so every rank throws the same
+// CouplingError (the contract of CfdInProcess).
+#include <mpi.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "pcdd/coupling/socket_transport.hpp"
+#include "pcdd_liggghts/in_process.hpp"
+
+namespace pcdd::coupling {
+class Participant;
+}
+
+namespace pcdd::liggghts {
+
+class SocketCfd final : public CfdInProcess {
+ public:
+  // screen: rank 0's LIGGGHTS screen for the "connecting to" line (may be null).
+  SocketCfd(MPI_Comm world, std::string endpoint, coupling::SocketOptions options, FILE* screen);
+  ~SocketCfd() override;
+
+  coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) override;
+  coupling::FluidAtParticles advance(const coupling::ParticleState& local) override;
+  void exchanged(const coupling::ExchangedMomentum& local) override;
+  void finalize() override;
+  void abort(const std::string& why) noexcept override;
+
+ private:
+  // Rank 0's outcome of a peer interaction, broadcast: throws CouplingError on every rank.
+  void agree(bool ok, const std::string& why) const;
+
+  MPI_Comm world_;
+  int me_ = 0, nprocs_ = 1;
+  std::string endpoint_;
+  coupling::SocketOptions options_;
+  FILE* screen_;
+  std::unique_ptr<coupling::Participant> participant_;  // rank 0 only
+};
+
+}  // namespace pcdd::liggghts

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Restart equality of fix coupling/pcdd (inputs/in.restart_bed: 64 colliding particles with
+friction and tangential history, gravity, a uniform gas): `run 800` in one process against
+`run 400` + write_restart and, in a second process, read_restart + `run 400`. The final
+positions, velocities and angular velocities (dump, %.17g) and the fix's totals (f_cpl[1..4])
+must be bitwise equal. A restart written inside a coupling step must warn on both sides of it.
+
+usage: restart_check.py socket PCDD_LIGGGHTS PEER INPUTS WORKDIR
+       restart_check.py inprocess IN_PROCESS_GAS INPUTS WORKDIR"""
+import os
+import sys
+
+from coupled_runs import (fail, finish_peer, lammps_args, run, start_peer, thermo_lines)
+
+TRANSPORT = sys.argv[1]
+if TRANSPORT == "socket":
+    LMP, PEER, INPUTS, WORK = sys.argv[2:6]
+else:
+    GAS, INPUTS, WORK = sys.argv[2:5]
+os.makedirs(WORK, exist_ok=True)
+SCRIPT = os.path.join(INPUTS, "in.restart_bed")
+DT, N_PER_COUPLING, N_TOTAL = 2.5e-7, 8, 800
+GAS_ARGS = ["--dt-cfd", repr(DT * N_PER_COUPLING), "--gas-velocity", "0.1", "0.3", "0"]
+
+
+def part(name, which, nsteps, restartfile):
+    """One process of the run: which = 0 whole, 1 first part, 2 second part."""
+    for stale in (name + ".dump", name + ".log"):
+        if os.path.exists(os.path.join(WORK, stale)):
+            os.remove(os.path.join(WORK, stale))
+    v = dict(part=which, nsteps=nsteps, nlast=N_TOTAL, restartfile=restartfile,
+             dumpfile=name + ".dump")
+    if TRANSPORT == "socket":
+        peer, ep = start_peer(PEER, WORK, name, GAS_ARGS + ["--steps", str(-(-nsteps // N_PER_COUPLING))])
+        v["endpoint"] = ep
+        rc, _, out = run([LMP] + lammps_args(SCRIPT, name + ".log", v), WORK, name)
+        prc, pout = finish_peer(peer, WORK, name)
+        if prc != 0:
+            print(pout[-2000:])
+            fail(f"{name}: uniform_gas_peer exited with {prc}")
+    else:
+        v.update(inprocess=1, endpoint="none")
+        rc, _, out = run([GAS] + GAS_ARGS + ["--"] + lammps_args(SCRIPT, name + ".log", v), WORK, name)
+    if rc != 0:
+        print(out[-3000:])
+        fail(f"{name}: exit status {rc}")
+    return out
+
+
+def final_state(name):
+    """The dump snapshot of the last step: list of lines (id type x y z vx vy vz omega)."""
+    with open(os.path.join(WORK, name + ".dump")) as f:
+        lines = f.read().splitlines()
+    last = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
+    if int(lines[last + 1]) != N_TOTAL:
+        fail(f"{name}.dump: last snapshot at step {lines[last + 1]}, expected {N_TOTAL}")
+    return lines[last + 9:]
+
+
+def compare(label, a, b):
+    state_a, state_b = final_state(a), final_state(b)
+    cpl_a, cpl_b = thermo_lines(WORK, a)[0][-1], thermo_lines(WORK, b)[0][-1]
+    diff = [(x, y) for x, y in zip(state_a, state_b) if x != y]
+    moving = sum(1 for l in state_a if any(float(w) != 0.0 for w in l.split()[8:11]))
+    print(f"{label}: {len(state_a)} particles ({moving} rotating: they collided), "
+          f"{len(diff)} differ in x, v or omega; last thermo line\n  {cpl_a}\n  {cpl_b}")
+    if len(state_a) != 64 or len(state_a) != len(state_b):
+        fail("particle counts differ from 64")
+    if moving == 0:
+        fail("no particle rotates: the run has no frictional contacts, the test would be weak")
+    return not diff and cpl_a == cpl_b
+
+
+part("whole", 0, N_TOTAL, "unused.restart")
+part("first", 1, N_TOTAL // 2, "bed.restart")
+part("second", 2, N_TOTAL // 2, "bed.restart")
+if not compare("run 800 vs run 400 + write_restart | read_restart + run 400", "whole", "second"):
+    fail("the restarted run is not bitwise the uninterrupted one")
+
+if TRANSPORT == "socket":
+    # The rule: restarts at coupling-step boundaries. 404 steps = 50.5 coupling steps: warned
+    # when written and when read.
+    out1 = part("mid_first", 1, 404, "mid.restart")
+    out2 = part("mid_second", 2, 392, "mid.restart")
+    w1 = [l for l in out1.splitlines() if "restart file written inside a coupling step" in l]
+    w2 = [l for l in out2.splitlines() if "the restart file was written inside a coupling step" in l]
+    print(f"restart after 404 steps (inside a coupling step): {w1[:1]} / {w2[:1]}")
+    if not w1 or not w2:
+        fail("a restart inside a coupling step must warn when written and when read")
+print("PASS")
