@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <sstream>
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -131,14 +133,14 @@ FixRiserFeed::FixRiserFeed(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
   force_reneighbor = 1;
   next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
 
+  // The file is written from the first run's setup on (after a restart may have said how
+  // many of its lines to keep); here only whether it can be written ("a" truncates nothing).
   if (comm->me == 0 && !file_name_.empty()) {
-    file_ = std::fopen(file_name_.c_str(), "w");
-    if (!file_) kw.fail("keyword 'file': cannot open '" + file_name_ + "' for writing");
-    std::fprintf(file_, "# fix %s riser/feed: outlet y = %g m, cross-section %g m^2\n", id, y_out_,
-                 area_);
-    std::fprintf(file_, "# time[s] particles_out mass_out[kg] mass_flux[kg/(m^2 s)] waiting\n");
-    std::fflush(file_);
+    std::FILE* probe = std::fopen(file_name_.c_str(), "a");
+    if (!probe) kw.fail("keyword 'file': cannot open '" + file_name_ + "' for writing");
+    std::fclose(probe);
   }
+  restart_global = 1;
 }
 
 FixRiserFeed::~FixRiserFeed() {
@@ -152,10 +154,64 @@ void FixRiserFeed::init() {
 }
 
 void FixRiserFeed::setup(int /*vflag*/) {
+  // LIGGGHTS' clock of this run: time = atime + (step - atimestep) dt with the values at the
+  // start of the run (Verlet::cleanup moves them to the end of the run). A resumed run keeps
+  // the clock carried in its restart state.
+  if (!restored_) {
+    clock_atime_ = update->atime;
+    clock_atimestep_ = static_cast<long>(update->atimestep);
+    clock_dt_ = update->dt;
+  }
   if (initial_ < 0) {
     initial_ = static_cast<long>(atom->natoms);
-    last_time_ = update->get_cur_time();
+    last_time_ = now();
   }
+  if (comm->me == 0 && !file_name_.empty() && !file_) open_flux_file();
+}
+
+double FixRiserFeed::now() const {
+  if (!restored_) return update->get_cur_time();
+  // Resumed: LIGGGHTS 3.8 starts its clock again at 0 on read_restart; this is the
+  // uninterrupted run's clock, computed as that run computes it (bitwise the same times).
+  const double carried = clock_atime_ + static_cast<double>(update->ntimestep - clock_atimestep_) * clock_dt_;
+  if (update->dt == clock_dt_) return carried;
+  // The timestep was changed after the resume (LIGGGHTS then starts a new segment of its
+  // clock at update->atimestep): the carried clock up to there, the new step after it.
+  return clock_atime_ + static_cast<double>(update->atimestep - clock_atimestep_) * clock_dt_ +
+         static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+}
+
+void FixRiserFeed::open_flux_file() {
+  std::string kept;
+  long data_lines = 0;
+  if (restored_) {
+    // Resumed: keep the header and the lines of the checks made before the restart, drop any
+    // written later (a run that went on past the restart point), then append.
+    if (std::FILE* in = std::fopen(file_name_.c_str(), "r")) {
+      char line[4096];
+      while (data_lines < lines_written_ && std::fgets(line, sizeof line, in)) {
+        if (line[0] != '#') ++data_lines;
+        kept += line;
+      }
+      std::fclose(in);
+    }
+    if (data_lines < lines_written_)
+      error->warning(FLERR, (std::string(kStyle) + ": the flux file '" + file_name_ + "' has " +
+                             std::to_string(data_lines) + " lines of data, the restart says " +
+                             std::to_string(lines_written_) +
+                             " were written: the lines of the earlier run are incomplete")
+                                .c_str());
+  }
+  file_ = std::fopen(file_name_.c_str(), "w");
+  if (!file_) fatal(error, std::string(kStyle) + ": keyword 'file': cannot open '" + file_name_ + "' for writing");
+  if (kept.empty()) {
+    std::fprintf(file_, "# fix %s riser/feed: outlet y = %g m, cross-section %g m^2\n", id, y_out_,
+                 area_);
+    std::fprintf(file_, "# time[s] particles_out mass_out[kg] mass_flux[kg/(m^2 s)] waiting\n");
+  } else {
+    std::fputs(kept.c_str(), file_);
+  }
+  std::fflush(file_);
 }
 
 void FixRiserFeed::remove_outflow(std::vector<Waiting>& removed_here) {
@@ -284,12 +340,13 @@ void FixRiserFeed::pre_exchange() {
 }
 
 void FixRiserFeed::write_flux(long out, double mass_out) {
-  const double now = update->get_cur_time();
-  const double span = now - last_time_;
-  last_time_ = now;
+  const double time = now();
+  const double span = time - last_time_;
+  last_time_ = time;
+  ++lines_written_;  // one line per check (counted on every rank: the restart state)
   if (!file_) return;
   const double flux = span > 0.0 ? mass_out / (area_ * span) : 0.0;
-  std::fprintf(file_, "%.10g %ld %.17g %.17g %zu\n", now, out, mass_out, flux, queue_.size());
+  std::fprintf(file_, "%.10g %ld %.17g %.17g %zu\n", time, out, mass_out, flux, queue_.size());
   std::fflush(file_);
 }
 
@@ -301,6 +358,78 @@ double FixRiserFeed::compute_vector(int i) {
     case 3: return mass_removed_;
     default: return double(atom->natoms) + double(queue_.size());
   }
+}
+
+// Global restart state, written by rank 0 and read by every rank. Layout (doubles, then the
+// random stream as text): version, removed, fed, mass removed, initial count, time of the
+// last check, flux-file lines, the clock (atime, atimestep, dt), queue length Q, text length L;
+// Q records of 6 values; L bytes.
+namespace {
+constexpr double kRestartVersion = 1.0;
+constexpr std::size_t kRestartHead = 12;
+constexpr std::size_t kWaitingValues = 6;
+}  // namespace
+
+void FixRiserFeed::write_restart(FILE* fp) {
+  std::ostringstream stream;
+  stream << rng_;
+  const std::string text = stream.str();
+  // The clock to carry on: the one of the current run (carried in, or LIGGGHTS' at the run's
+  // setup), or, if the timestep was changed after a resume, the time now as a new origin.
+  double clock[3] = {clock_atime_, double(clock_atimestep_), clock_dt_};
+  if (restored_ && update->dt != clock_dt_) {
+    clock[0] = now();
+    clock[1] = double(update->ntimestep);
+    clock[2] = update->dt;
+  }
+  std::vector<double> values = {kRestartVersion, double(removed_), double(fed_), mass_removed_,
+                                double(initial_), last_time_, double(lines_written_),
+                                clock[0], clock[1], clock[2],
+                                double(queue_.size()), double(text.size())};
+  for (const Waiting& w : queue_)
+    values.insert(values.end(), {w.tag, w.type, w.mask, w.radius, w.rmass, w.density});
+  std::vector<char> bytes(values.size() * sizeof(double) + text.size());
+  std::memcpy(bytes.data(), values.data(), values.size() * sizeof(double));
+  std::memcpy(bytes.data() + values.size() * sizeof(double), text.data(), text.size());
+  if (comm->me == 0) {
+    const int size = static_cast<int>(bytes.size());
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(bytes.data(), 1, bytes.size(), fp);
+  }
+}
+
+void FixRiserFeed::restart(char* buf) {
+  double head[kRestartHead];
+  std::memcpy(head, buf, sizeof head);
+  if (head[0] != kRestartVersion)
+    fatal(error, std::string(kStyle) + ": the restart file holds riser/feed state of version " +
+                     std::to_string(head[0]) + ", this build reads version " +
+                     std::to_string(kRestartVersion));
+  removed_ = static_cast<long>(head[1]);
+  fed_ = static_cast<long>(head[2]);
+  mass_removed_ = head[3];
+  initial_ = static_cast<long>(head[4]);
+  last_time_ = head[5];
+  lines_written_ = static_cast<long>(head[6]);
+  clock_atime_ = head[7];
+  clock_atimestep_ = static_cast<long>(head[8]);
+  clock_dt_ = head[9];
+  const auto queued = static_cast<std::size_t>(head[10]);
+  const auto text_size = static_cast<std::size_t>(head[11]);
+  std::vector<double> records(queued * kWaitingValues);
+  const char* p = buf + sizeof head;
+  if (!records.empty()) std::memcpy(records.data(), p, records.size() * sizeof(double));
+  p += records.size() * sizeof(double);
+  queue_.clear();
+  for (std::size_t j = 0; j < queued; ++j) {
+    const double* r = &records[j * kWaitingValues];
+    queue_.push_back({r[0], r[1], r[2], r[3], r[4], r[5]});
+  }
+  std::istringstream stream(std::string(p, text_size));
+  stream >> rng_;
+  if (!stream)
+    fatal(error, std::string(kStyle) + ": the random-number state in the restart file is unreadable");
+  restored_ = true;
 }
 
 }  // namespace pcdd::liggghts

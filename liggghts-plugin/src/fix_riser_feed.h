@@ -11,7 +11,11 @@
 // written to a file each check: time, particles out, mass out, mass flux over the outlet
 // cross-section (area A, default x width × z thickness).
 // Global vector: [1] removed, [2] fed back, [3] waiting, [4] mass removed [kg],
-// [5] particles in system + waiting. Doc: liggghts-plugin/doc/fix_riser_feed.txt
+// [5] particles in system + waiting.
+// Restart: the global state (queue, counters, random stream, flux-file line count) is written
+// to restart files and restored when a fix riser/feed of the same ID is defined after
+// read_restart; the flux file then keeps the lines written up to the restart.
+// Doc: liggghts-plugin/doc/fix_riser_feed.txt
 #include <cstdio>
 #include <random>
 #include <string>
@@ -31,6 +35,8 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   void setup(int vflag) override;
   void pre_exchange() override;
   double compute_vector(int i) override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
 
  private:
   // What a removed particle needs to come back as itself.
@@ -42,6 +48,8 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   void feed_waiting();
   void create(const Waiting& w, const double* x);
   void write_flux(long out, double mass_out);
+  void open_flux_file();
+  double now() const;
 
   double y_out_ = 0.0, y_lo_ = 0.0, y_hi_ = 0.0;
   double x_lo_ = 0.0, x_hi_ = 0.0, z_lo_ = 0.0, z_hi_ = 0.0;
@@ -58,6 +66,12 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   double mass_removed_ = 0.0;
   long initial_ = -1;
   double last_time_ = 0.0;
+  long lines_written_ = 0;  // data lines in the flux file (kept on a restart)
+  bool restored_ = false;   // state read from a restart file
+  // The run's clock, update->atime, atimestep and dt at the start of the run, carried over a
+  // restart (LIGGGHTS 3.8's read_restart starts its clock at 0 again).
+  double clock_atime_ = 0.0, clock_dt_ = 0.0;
+  long clock_atimestep_ = 0;
 };
 
 }  // namespace pcdd::liggghts
