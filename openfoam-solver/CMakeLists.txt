@@ -14,6 +14,31 @@ add_library(pcdd_foam_socket src/socket_particle_source.cpp)
 add_library(pcdd::foam_socket ALIAS pcdd_foam_socket)
 target_link_libraries(pcdd_foam_socket PUBLIC pcdd::foam_particles PRIVATE pcdd::coupling pcdd_warnings)
 
+# The in-process transport's CFD side (issue 5): the particle distribution over the solver's
+# ranks and the particle source the DEM's fix coupling/pcdd (transport inprocess) drives. Plain
+# C++ and MPI; it needs only the plugin's interface header (pcdd_liggghts/in_process.hpp), not
+# LIGGGHTS itself, so it builds and is tested everywhere.
+add_library(pcdd_foam_inprocess src/particle_distribution.cpp src/in_process_particle_source.cpp)
+add_library(pcdd::foam_inprocess ALIAS pcdd_foam_inprocess)
+target_include_directories(pcdd_foam_inprocess PUBLIC ${PROJECT_SOURCE_DIR}/liggghts-plugin/include)
+target_link_libraries(pcdd_foam_inprocess
+  PUBLIC pcdd::foam_particles pcdd::coupling MPI::MPI_CXX PRIVATE pcdd_warnings)
+
+# Creating the LIGGGHTS instance inside pcddFoam (particleSource type inProcess): only where
+# LIGGGHTS and the pcdd plugin are built; elsewhere type inProcess is an input error.
+if(TARGET pcdd::liggghts)
+  add_library(pcdd_foam_liggghts STATIC src/liggghts_in_process.cpp)
+  target_include_directories(pcdd_foam_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(pcdd_foam_liggghts PUBLIC pcdd::liggghts pcdd::coupling LIGGGHTS::LIGGGHTS MPI::MPI_CXX
+    PRIVATE pcdd_warnings)
+  set(PCDD_FOAM_HAVE_LIGGGHTS ON)
+  message(STATUS "pcdd: pcddFoam with particleSource type inProcess (LIGGGHTS in the solver)")
+else()
+  set(PCDD_FOAM_HAVE_LIGGGHTS OFF)
+  message(STATUS "pcdd: pcddFoam WITHOUT particleSource type inProcess (no LIGGGHTS plugin)")
+endif()
+set(PCDD_FOAM_HAVE_LIGGGHTS ${PCDD_FOAM_HAVE_LIGGGHTS} PARENT_SCOPE)
+
 # OpenFOAM-side particle <-> mesh operations, drag selection, kernel porosity and the
 # seriesResistance face interpolation; used by pcddFoam, the benchmarks and (later) the
 # coupling. Few OpenFOAM translation units: each takes a while on 2 cores; -O2 as wmake's Opt.
@@ -34,6 +59,11 @@ target_compile_options(pcdd_foam_coupling PRIVATE -O2)
 add_executable(pcddFoam pcddFoam/pcddFoam.C)
 target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam)
 target_link_libraries(pcddFoam PRIVATE
-  pcdd::foam_coupling pcdd::foam_socket OpenFOAM::phaseIncompressibleTurbulence pcdd_warnings)
+  pcdd::foam_coupling pcdd::foam_socket pcdd::foam_inprocess
+  OpenFOAM::phaseIncompressibleTurbulence pcdd_warnings)
+if(PCDD_FOAM_HAVE_LIGGGHTS)
+  target_link_libraries(pcddFoam PRIVATE pcdd_foam_liggghts)
+  target_compile_definitions(pcddFoam PRIVATE PCDD_FOAM_HAVE_LIGGGHTS)
+endif()
 target_compile_options(pcddFoam PRIVATE -O2)
 set_target_properties(pcddFoam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -39,6 +39,7 @@ bool seriesResistance = true;
 
 std::unique_ptr<pcdd::foam::ParticleSource> particleSource;
 bool socketSource = false;
+bool inProcessSource = false;
 {
     if (!pcddProperties.found("particleSource"))
     {
@@ -74,11 +75,16 @@ bool socketSource = false;
         // Created below, once the drag model (which the DEM side learns) is read.
         socketSource = true;
     }
+    else if (type == "inProcess")
+    {
+        // Created below, once the drag model is read; the DEM runs in this process.
+        inProcessSource = true;
+    }
     else if (type != "none")
     {
         FatalIOErrorInFunction(srcDict)
             << "entry 'type' in " << srcDict.name() << " is '" << type
-            << "'; valid: file none socket" << exit(FatalIOError);
+            << "'; valid: file none socket inProcess" << exit(FatalIOError);
     }
 }
 
@@ -89,6 +95,7 @@ if (socketSource)
 {
     #include "createSocketSource.H"
 }
+#include "createInProcessSource.H"
 
 // Kernel porosity computed on the gas side (only for sources without one).
 std::unique_ptr<pcddFoam::kernelPorosity> kernelEstimator;
@@ -124,7 +131,13 @@ if (particleSource)
         Info<< ", slab thickness " << coupling.slabThickness() << " m";
     }
     Info<< endl;
+}
 
+// The particles at the start: porosity before the first step. Called here for sources the
+// solver asks; the in-process DEM gives its first particles only with its first coupling
+// step, so there it is called then (before that step, the same order of operations).
+const auto initialParticles = [&]()
+{
     const pcdd::foam::ParticleSet& set0 =
         pcddFoam::sourceParticles(*particleSource, runTime);
     coupling.update(set0);
@@ -142,17 +155,28 @@ if (particleSource)
     coupling.porosity(alpha, alpha2D.get(), alphaMin);
     // A fixed bed starts from its own porosity: no spurious ∂ε/∂t at step 1.
     alpha.oldTime() = alpha;
+    if (alphaResumed.valid()) { alpha = alphaResumed(); alpha.oldTime() = alpha; }  // resume: createFields.H
     alphaf = fvc::interpolate(alpha);
     alphaPhi = alphaf*phi;
+};
+if (particleSource && !inProcessSource)
+{
+    initialParticles();
 }
 
 // Deferred correction of the momentum exchange with a moving-particle source (a
 // coupled DEM): per cell, what the implicit drag of step k removed from the gas minus
 // the drag impulse the particles actually received in step k [N s], returned to the
 // gas as an explicit source in step k+1 (README "Momentum conservation").
-vectorField dragDeficit(mesh.nCells(), Zero);   // of the last step: pending
+vectorField& dragDeficit = dragDeficitField.primitiveFieldRef();   // of the last step: pending (written, createFields.H)
 vectorField dragDeficitApplied(mesh.nCells(), Zero);   // returned in this step
 vector cumulativeGasLoss(Zero);
+// Of the step under way, from reportParticles.H to exchangeParticles.H: the drag on each
+// particle with the final gas velocity [N], what the momentum equation removed from the gas
+// [N s] and the correction it got back [N s].
+List<vector> stepDrag;
+vector stepGasLoss(Zero);
+vector stepCorrectionReturned(Zero);
 vector cumulativeParticleImpulse(Zero);
 autoPtr<OFstream> momentumFile;
 if (particleSource && particleSource->impulse_received() && Pstream::master())

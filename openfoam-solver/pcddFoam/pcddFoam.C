@@ -33,6 +33,9 @@ Description
 #include "particleSourceCalls.H"
 #include "pcdd/foam/file_particle_source.hpp"
 #include "pcdd/foam/socket_particle_source.hpp"
+#include "pcdd/foam/in_process_particle_source.hpp"
+#include "pcdd/foam/liggghts_in_process.hpp"
+#include "pcdd/foam/fp_traps.hpp"
 #include "pcdd/errors.hpp"
 
 int main(int argc, char *argv[])
@@ -57,9 +60,10 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
-    Info<< "\nStarting time loop\n" << endl;
-
-    while (runTime.run())
+    // One gas step in two parts: up to the gas data at the particles, and the rest once the
+    // particles' impulses are known. The time loop below runs them back to back; with the
+    // in-process DEM, its fix coupling/pcdd calls them (runInProcess.H).
+    const auto gasStep = [&]()
     {
         #include "readTimeControls.H"
         #include "CourantNo.H"
@@ -91,18 +95,44 @@ int main(int argc, char *argv[])
         }
 
         #include "reportParticles.H"
+    };
+    const auto finishStep = [&]()
+    {
+        #include "exchangeParticles.H"
 
         runTime.write();
 
         runTime.printExecutionTime(Info);
-    }
+    };
 
-    if (particleSource)
+    Info<< "\nStarting time loop\n" << endl;
+
+    if (inProcess)
     {
-        pcddFoam::sourceFinish(*particleSource);
+        #include "runInProcess.H"
+    }
+    else
+    {
+        while (runTime.run())
+        {
+            gasStep();
+            finishStep();
+        }
+
+        if (particleSource)
+        {
+            pcddFoam::sourceFinish(*particleSource);
+        }
     }
 
     Info<< "End\n" << endl;
+
+    if (ownMpi)
+    {
+        // The particle source holds MPI communicators: free them first.
+        particleSource.reset();
+        MPI_Finalize();
+    }
 
     return 0;
 }

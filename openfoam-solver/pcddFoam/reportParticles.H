@@ -1,11 +1,11 @@
-// After the step: drag on each particle with the final gas velocity, the cell
-// deposit of it, the conservation record, and the gas state for the source.
+// After the step's PIMPLE loop: drag on each particle with the final gas velocity, the cell
+// deposit of it, the conservation record, and the gas state for the source. The rest of the
+// step, once the particles' impulses are known, is exchangeParticles.H.
 if (particleSource)
 {
     const pcdd::foam::ParticleSet& set =
         pcddFoam::sourceParticles(*particleSource, runTime);
     const label n = coupling.nParticles();
-    const List<vector> Ui = coupling.average(U);
     // ∇p as the gas momentum equation sees it: with seriesResistance, the Gauss
     // gradient of the face pressures (hydrostatic next to walls too).
     const volVectorField gradP
@@ -14,10 +14,12 @@ if (particleSource)
       ? volVectorField(rhoGas*fvc::surfaceIntegrate(mesh.Sf()*pFace))
       : volVectorField(rhoGas*fvc::grad(p))
     );
-    const List<vector> gradPi = coupling.average(gradP);
+    // u and ∇p at the particles (one reduction for both).
+    List<vector> Ui, gradPi;
+    coupling.average(U, Ui, gradP, gradPi);
 
-    List<vector> Fi(n);
-    vector sumParticles(Zero);
+    List<vector>& Fi = stepDrag;
+    Fi.setSize(n);
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.grad_p.resize(n);
     gasAtParticles.drag_force.resize(n);
@@ -25,7 +27,6 @@ if (particleSource)
     {
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
         Fi[i] = gasAtParticles.beta[i]*(Ui[i] - v);
-        sumParticles += Fi[i];
         for (direction k = 0; k < 3; ++k)
         {
             gasAtParticles.gas_velocity[i][k] = Ui[i][k];
@@ -33,6 +34,8 @@ if (particleSource)
             gasAtParticles.drag_force[i][k] = Fi[i][k];
         }
     }
+    // Each particle once (distributed copies: the primary one).
+    const vector sumParticles = coupling.particleSum(Fi);
     vectorField& fd = Fdrag.primitiveFieldRef();
     fd = Zero;
     coupling.deposit(Fi, fd);
@@ -49,6 +52,8 @@ if (particleSource)
     const vector correctionReturned = gSum(dragDeficitApplied);
     const vector sumNet = gSum(sinkCells);
     const vector gasLoss = sumNet*runTime.deltaTValue();
+    stepGasLoss = gasLoss;
+    stepCorrectionReturned = correctionReturned;
     const vector sumCells = sumNet + correctionReturned/runTime.deltaTValue();
     const vector sumDeposited = gSum(fd);
 
@@ -70,48 +75,4 @@ if (particleSource)
             << porosityStats.clampedCells << endl;
     }
     pcddFoam::sourceReceive(*particleSource, gasAtParticles, runTime);
-
-    // What the particles actually received (a coupled DEM): the deficit F_i Δt − I_i,
-    // deposited with this step's weights, is returned to the gas in the next step.
-    const std::vector<pcdd::foam::Vec3>* received = particleSource->impulse_received();
-    if (received)
-    {
-        if (received->size() != std::size_t(n))
-        {
-            FatalErrorInFunction
-                << "particle source " << particleSource->describe().c_str()
-                << " reported impulses for " << label(received->size())
-                << " particles, the step had " << n << exit(FatalError);
-        }
-        List<vector> deficit(n);
-        vector particleImpulse(Zero);
-        for (label i = 0; i < n; ++i)
-        {
-            const vector Ii((*received)[i][0], (*received)[i][1], (*received)[i][2]);
-            particleImpulse += Ii;
-            deficit[i] = Fi[i]*runTime.deltaTValue() - Ii;
-        }
-        dragDeficit = Zero;
-        coupling.deposit(deficit, dragDeficit);
-        const vector pending = gSum(dragDeficit);
-        cumulativeGasLoss += gasLoss;
-        cumulativeParticleImpulse += particleImpulse;
-        const vector difference = cumulativeGasLoss - cumulativeParticleImpulse;
-        Info<< "pcddFoam: momentum exchange: gas lost " << gasLoss
-            << " N s, particles received " << particleImpulse
-            << " N s; cumulative difference " << difference
-            << " N s, pending correction " << pending << " N s" << endl;
-        if (momentumFile)
-        {
-            OFstream& os = momentumFile();
-            os  << runTime.value();
-            for (const vector& v :
-                {gasLoss, particleImpulse, correctionReturned, cumulativeGasLoss,
-                 cumulativeParticleImpulse, difference, pending})
-            {
-                os  << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
-            }
-            os  << endl;
-        }
-    }
 }

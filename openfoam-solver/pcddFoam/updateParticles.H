@@ -41,9 +41,13 @@ if (particleSource)
         epsKernel = &kernelEps;
     }
 
-    const List<vector> Ui = coupling.average(U);
-    const List<scalar> epsCell = coupling.average(alpha);
-    const List<scalar> nuI = coupling.average(laminarTransport.nu()());
+    // u, ε and ν at the particles (one reduction for the three).
+    List<vector> Ui;
+    List<scalar> epsCell, nuI;
+    {
+        const tmp<volScalarField> tnu(laminarTransport.nu());
+        coupling.average(U, Ui, alpha, epsCell, tnu(), nuI);
+    }
 
     List<scalar> betaI(n);
     List<vector> betaV(n);

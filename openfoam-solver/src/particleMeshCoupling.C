@@ -290,13 +290,45 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
     for (label i = 0; i < nParticles_; ++i)
         for (label e = start_[i]; e < start_[i + 1]; ++e)
             total[i] += weight_[e];
-    Pstream::listCombineGather(total, plusEqOp<scalar>());
-    Pstream::listCombineScatter(total);
+    combine(total.begin(), nParticles_, 1);
     for (label i = 0; i < nParticles_; ++i)
         for (label e = start_[i]; e < start_[i + 1]; ++e)
             weight_[e] /= total[i];
     outside_ = 0;
-    forAll(total, i) if (!(total[i] > 0)) ++outside_;
+    forAll(total, i)
+    {
+        if (!(total[i] > 0) && (!dist_ || dist_->primary(i))) ++outside_;
+    }
+    if (dist_) reduce(outside_, sumOp<label>());
+}
+
+
+void particleMeshCoupling::combine(scalar* values, label n, int width) const
+{
+    if (dist_)
+    {
+        dist_->combine(values, std::size_t(n), width);
+        return;
+    }
+    // Replicated: every process holds every particle; sum the processes' shares.
+    if (!Pstream::parRun()) return;
+    List<scalar> all(n*width);
+    for (label j = 0; j < n*width; ++j) all[j] = values[j];
+    Pstream::listCombineGather(all, plusEqOp<scalar>());
+    Pstream::listCombineScatter(all);
+    for (label j = 0; j < n*width; ++j) values[j] = all[j];
+}
+
+
+vector particleMeshCoupling::particleSum(const UList<vector>& q) const
+{
+    vector s(Zero);
+    forAll(q, i)
+    {
+        if (!dist_ || dist_->primary(i)) s += q[i];
+    }
+    if (dist_) reduce(s, sumOp<vector>());
+    return s;
 }
 
 
@@ -318,7 +350,11 @@ particleMeshCoupling::porosityStats particleMeshCoupling::porosity
     List<scalar> Vp(nParticles_);
     forAll(Vp, i) Vp[i] = particleVolume(diameter_[i]);
     deposit(Vp, solid);
-    forAll(Vp, i) stats.solidVolumeParticles += Vp[i];
+    forAll(Vp, i)
+    {
+        if (!dist_ || dist_->primary(i)) stats.solidVolumeParticles += Vp[i];
+    }
+    if (dist_) reduce(stats.solidVolumeParticles, sumOp<scalar>());
 
     scalarField& a = alpha.primitiveFieldRef();
     forAll(a, c)
@@ -349,7 +385,7 @@ particleMeshCoupling::porosityStats particleMeshCoupling::porosity
 
 
 template<class Type>
-static List<Type> averageImpl
+static List<Type> localAverage
 (
     const labelList& start,
     const DynamicList<label>& cell,
@@ -362,21 +398,87 @@ static List<Type> averageImpl
     for (label i = 0; i < n; ++i)
         for (label e = start[i]; e < start[i + 1]; ++e)
             out[i] += weight[e]*f[cell[e]];
-    Pstream::listCombineGather(out, plusEqOp<Type>());
-    Pstream::listCombineScatter(out);
     return out;
 }
 
 
 List<scalar> particleMeshCoupling::average(const volScalarField& f) const
 {
-    return averageImpl(start_, cell_, weight_, nParticles_, f.primitiveField());
+    List<scalar> out =
+        localAverage(start_, cell_, weight_, nParticles_, f.primitiveField());
+    combine(out.begin(), nParticles_, 1);
+    return out;
 }
 
 
 List<vector> particleMeshCoupling::average(const volVectorField& f) const
 {
-    return averageImpl(start_, cell_, weight_, nParticles_, f.primitiveField());
+    List<vector> out =
+        localAverage(start_, cell_, weight_, nParticles_, f.primitiveField());
+    // A vector is 3 contiguous scalars (VectorSpace): the list is 3n scalars.
+    combine(reinterpret_cast<scalar*>(out.begin()), nParticles_, 3);
+    return out;
+}
+
+
+void particleMeshCoupling::combineColumns
+(
+    const List<std::pair<scalar*, int>>& columns
+) const
+{
+    int width = 0;
+    for (const auto& c : columns) width += c.second;
+    List<scalar> packed(nParticles_*width);
+    for (label i = 0; i < nParticles_; ++i)
+    {
+        label k = i*width;
+        for (const auto& c : columns)
+            for (int j = 0; j < c.second; ++j)
+                packed[k++] = c.first[i*c.second + j];
+    }
+    combine(packed.begin(), nParticles_, width);
+    for (label i = 0; i < nParticles_; ++i)
+    {
+        label k = i*width;
+        for (const auto& c : columns)
+            for (int j = 0; j < c.second; ++j)
+                c.first[i*c.second + j] = packed[k++];
+    }
+}
+
+
+void particleMeshCoupling::average
+(
+    const volVectorField& u, List<vector>& ui,
+    const volScalarField& a, List<scalar>& ai,
+    const volScalarField& b, List<scalar>& bi
+) const
+{
+    ui = localAverage(start_, cell_, weight_, nParticles_, u.primitiveField());
+    ai = localAverage(start_, cell_, weight_, nParticles_, a.primitiveField());
+    bi = localAverage(start_, cell_, weight_, nParticles_, b.primitiveField());
+    combineColumns
+    ({
+        {reinterpret_cast<scalar*>(ui.begin()), 3},
+        {ai.begin(), 1},
+        {bi.begin(), 1}
+    });
+}
+
+
+void particleMeshCoupling::average
+(
+    const volVectorField& u, List<vector>& ui,
+    const volVectorField& g, List<vector>& gi
+) const
+{
+    ui = localAverage(start_, cell_, weight_, nParticles_, u.primitiveField());
+    gi = localAverage(start_, cell_, weight_, nParticles_, g.primitiveField());
+    combineColumns
+    ({
+        {reinterpret_cast<scalar*>(ui.begin()), 3},
+        {reinterpret_cast<scalar*>(gi.begin()), 3}
+    });
 }
 
 

@@ -18,8 +18,16 @@
     * the average of a cell field at a particle: Σ_c w_ic f_c (the adjoint of
       deposition, which makes the implicit drag conserve momentum exactly).
 
-  Parallel: every process holds the same (replicated) particle list and
-  works on its own cells; per-particle sums are reduced over processes.
+  Parallel, two modes:
+    replicated (default; file and socket sources): every process holds the
+        same particle list and works on its own cells; per-particle sums are
+        reduced over all processes;
+    distributed (setDistributed; the in-process source): each process holds
+        copies of only the particles near its cells; a per-particle sum is this
+        process's partial, combined over the copies of that particle by the
+        source (pcdd::foam::DistributedParticles), so every copy sees the same
+        total; global diagnostics count each particle's primary copy once.
+    With one process both modes do the same arithmetic.
 \*---------------------------------------------------------------------------*/
 
 #ifndef pcddParticleMeshCoupling_H
@@ -28,6 +36,7 @@
 #include "fvMesh.H"
 #include "volFields.H"
 #include "pcdd/foam/particle_source.hpp"
+#include "pcdd/foam/distributed_particles.hpp"
 
 namespace Foam
 {
@@ -47,6 +56,14 @@ public:
     };
 
     particleMeshCoupling(const fvMesh& mesh, const dictionary& dict);
+
+    //- Switch to the distributed mode (before the first update); dist must
+    //  outlive this object.
+    void setDistributed(const ::pcdd::foam::DistributedParticles* dist)
+    {
+        dist_ = dist;
+    }
+    bool distributed() const { return dist_ != nullptr; }
 
     bool quasi2D() const { return quasi2D_; }
     scalar slabThickness() const { return slab_; }
@@ -69,9 +86,26 @@ public:
     List<scalar> average(const volScalarField& f) const;
     List<vector> average(const volVectorField& f) const;
 
+    //- Several averages with one reduction over processes (the same numbers
+    //  as separate average() calls; fewer messages per step).
+    void average
+    (
+        const volVectorField& u, List<vector>& ui,
+        const volScalarField& a, List<scalar>& ai,
+        const volScalarField& b, List<scalar>& bi
+    ) const;
+    void average
+    (
+        const volVectorField& u, List<vector>& ui,
+        const volVectorField& g, List<vector>& gi
+    ) const;
+
     //- Deposit per-particle values: result_c = Σ_i w_ic q_i (local cells).
     void deposit(const UList<scalar>& q, scalarField& cells) const;
     void deposit(const UList<vector>& q, vectorField& cells) const;
+
+    //- Σ_i q_i over all particles, each counted once (global, every process).
+    vector particleSum(const UList<vector>& q) const;
 
     //- Volume each cell has for the coupling: V_c (3D), A_c t (quasi-2D).
     const scalarField& couplingVolume() const { return Vcoupling_; }
@@ -89,7 +123,13 @@ private:
     //- Cell among `cand` that holds p, or -1.
     label containingCell(const point& p, const DynamicList<label>& cand) const;
 
+    //- Per-particle sums over processes (both modes), in place.
+    void combine(scalar* values, label n, int width) const;
+    //- The same for several per-particle lists at once: (data, components).
+    void combineColumns(const List<std::pair<scalar*, int>>& columns) const;
+
     const fvMesh& mesh_;
+    const ::pcdd::foam::DistributedParticles* dist_ = nullptr;
     bool quasi2D_ = true;
     scalar slab_ = 0;          // slab thickness t (quasi-2D)
     label samples_ = 6;        // samples per diameter (3D)

@@ -27,3 +27,41 @@ target_link_libraries(openfoam_coupling_test_socket_particle_source PRIVATE
   pcdd::foam_socket pcdd::coupling GTest::gtest_main Threads::Threads pcdd_warnings)
 gtest_discover_tests(openfoam_coupling_test_socket_particle_source TEST_PREFIX "openfoam_coupling."
   DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam-coupling TIMEOUT 60)
+
+# The in-process transport's CFD side (particle distribution, in-process source) against a
+# scripted DEM and gas, no OpenFOAM: one process (the identity, bitwise) and two.
+add_executable(openfoam_coupling_test_in_process test_in_process_particle_source.cpp)
+target_link_libraries(openfoam_coupling_test_in_process PRIVATE
+  pcdd::foam_inprocess pcdd::coupling GTest::gtest pcdd_warnings)
+foreach(np 1 2)
+  add_test(NAME openfoam_coupling.in_process_source_np${np}
+    COMMAND mpirun --allow-run-as-root --oversubscribe -np ${np}
+            $<TARGET_FILE:openfoam_coupling_test_in_process>)
+  set_tests_properties(openfoam_coupling.in_process_source_np${np} PROPERTIES
+    LABELS openfoam-coupling TIMEOUT 60 PROCESSORS ${np}
+    ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
+endforeach()
+
+# pcddFoam with LIGGGHTS inside it (particleSource type inProcess) on a short riser (from
+# tutorials/microRiser): bitwise equal to the socket transport in serial; under mpirun -np 2
+# particle count and momentum conserved and time averages within the run-to-run noise of np 1;
+# bad input and DEM-side errors end the program non-zero.
+if(PCDD_FOAM_HAVE_LIGGGHTS)
+  set(_inprocess_modes vs-socket mpi missing-input input-not-file drag-law-mismatch dem-error dem-error-np2
+      dem-ends-early dem-too-long no-parallel)
+  foreach(mode IN LISTS _inprocess_modes)
+    add_test(NAME openfoam_coupling.inprocess-${mode}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/foam_inprocess_check.py ${mode}
+              ${PROJECT_SOURCE_DIR}/tutorials/microRiser ${CMAKE_CURRENT_BINARY_DIR}/work-inprocess
+              $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts>
+              ${PROJECT_SOURCE_DIR}/liggghts-plugin/tools/make_particles.py)
+    set_tests_properties(openfoam_coupling.inprocess-${mode} PROPERTIES
+      ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH};OMPI_MCA_btl_vader_single_copy_mechanism=none"
+      LABELS openfoam-coupling TIMEOUT 300)
+  endforeach()
+  # Two ranks. inprocess-mpi (three 2 ms riser runs) takes ~20 s on an idle machine; its
+  # limit leaves room for a loaded one (2 MPI ranks slow down most when the cores are shared).
+  set_tests_properties(openfoam_coupling.inprocess-mpi openfoam_coupling.inprocess-dem-error-np2
+    openfoam_coupling.inprocess-no-parallel PROPERTIES PROCESSORS 2)
+  set_tests_properties(openfoam_coupling.inprocess-mpi PROPERTIES TIMEOUT 800)
+endif()

@@ -1,0 +1,54 @@
+// The rest of a gas step, once the particles' impulses over it are known (after
+// reportParticles.H; with the in-process DEM, called when its n DEM steps are done): what the
+// particles actually received (a coupled DEM), the deficit F_i Δt − I_i, deposited with this
+// step's weights, is returned to the gas in the next step; the momentum record.
+if (particleSource)
+{
+    const label n = coupling.nParticles();
+    const List<vector>& Fi = stepDrag;
+    const vector& gasLoss = stepGasLoss;
+    const vector& correctionReturned = stepCorrectionReturned;
+    const std::vector<pcdd::foam::Vec3>* received = particleSource->impulse_received();
+    if (received)
+    {
+        if (received->size() != std::size_t(n))
+        {
+            FatalErrorInFunction
+                << "particle source " << particleSource->describe().c_str()
+                << " reported impulses for " << label(received->size())
+                << " particles, the step had " << n << exit(FatalError);
+        }
+        List<vector> deficit(n);
+        List<vector> impulse(n);
+        for (label i = 0; i < n; ++i)
+        {
+            const vector Ii((*received)[i][0], (*received)[i][1], (*received)[i][2]);
+            impulse[i] = Ii;
+            deficit[i] = Fi[i]*runTime.deltaTValue() - Ii;
+        }
+        // Each particle once (distributed copies: the primary one).
+        const vector particleImpulse = coupling.particleSum(impulse);
+        dragDeficit = Zero;
+        coupling.deposit(deficit, dragDeficit);
+        const vector pending = gSum(dragDeficit);
+        cumulativeGasLoss += gasLoss;
+        cumulativeParticleImpulse += particleImpulse;
+        const vector difference = cumulativeGasLoss - cumulativeParticleImpulse;
+        Info<< "pcddFoam: momentum exchange: gas lost " << gasLoss
+            << " N s, particles received " << particleImpulse
+            << " N s; cumulative difference " << difference
+            << " N s, pending correction " << pending << " N s" << endl;
+        if (momentumFile)
+        {
+            OFstream& os = momentumFile();
+            os  << runTime.value();
+            for (const vector& v :
+                {gasLoss, particleImpulse, correctionReturned, cumulativeGasLoss,
+                 cumulativeParticleImpulse, difference, pending})
+            {
+                os  << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
+            }
+            os  << endl;
+        }
+    }
+}

@@ -1,0 +1,42 @@
+# Restart equality of a coupled run (issue 5): pcddFoam + pcdd-liggghts over a socket on a small
+# quasi-2D riser (case/, in.restart_dem: 100 single particles + 100 cohesive doublets, Hamaker
+# cohesion, tangential contact history, fix porosity/kernel, fix riser/feed with a waiting
+# queue), run 0 -> t2 uninterrupted and 0 -> t1 + resumed t1 -> t2 in new processes (DEM
+# read_restart, gas startFrom latestTime): particle dumps, gas field files, riser/feed flux file
+# and counts, gas-side per-step records bitwise equal. doc/restart.md.
+#   socket_<porosity>_<contacts>: porosity = what PCDD is fed (kernel: the DEM's kernel porosity,
+#   the riser's set-up; cell: the gas's own), contacts = damped (restitution 0.9, the riser's) or
+#   elastic (no contact damping).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(variant cell_elastic kernel_elastic cell_damped kernel_damped)
+  string(REPLACE "_" ";" _args ${variant})
+  add_test(NAME restart.socket_${variant}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py ${_args}
+            ${CMAKE_CURRENT_SOURCE_DIR}/case ${CMAKE_CURRENT_SOURCE_DIR}/in.restart_dem
+            ${CMAKE_CURRENT_BINARY_DIR}/work/socket_${variant}
+            $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts>)
+  # v1912 finds its etc/ through WM_PROJECT_DIR (see cmake/FindOpenFOAM.cmake).
+  set_tests_properties(restart.socket_${variant} PROPERTIES
+    ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
+    LABELS restart TIMEOUT 300)
+endforeach()
+# Not bitwise yet (doc/restart.md, "Known differences"); enable each when its cause is fixed:
+#  * kernel: fix porosity/kernel evaluates eps_i at end_of_step, after the coupling exchange of
+#    the step, so the exchange at a coupling step sends the eps_i of the previous evaluation;
+#    the setup of a resumed run evaluates again (eps_i at t1): the first ParticleState after the
+#    resume differs (first gas step after t1: drag sums differ at 5e-5 relative).
+#  * damped: LIGGGHTS' setup computes the contact forces with the full-step velocity v(t1), the
+#    uninterrupted run computed them at that step with the half-step velocity (velocity Verlet);
+#    with contact damping these differ, so F_o of fix coupling/pcdd's first right half step
+#    differs (second gas step after t1: drag sums differ in the last digits). Needs fix
+#    coupling/pcdd to keep F_o of the last step (per-atom restart) and use it at setup.
+set_tests_properties(restart.socket_kernel_elastic restart.socket_cell_damped
+  restart.socket_kernel_damped PROPERTIES DISABLED TRUE)
+# Bad input of a resume: a time marked resumable (dragDeficit) without alpha stops pcddFoam with
+# an error naming the missing file, before it listens for the DEM side.
+add_test(NAME restart.missing_alpha
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/resume_input_check.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/case ${CMAKE_CURRENT_BINARY_DIR}/work $<TARGET_FILE:pcddFoam>)
+set_tests_properties(restart.missing_alpha PROPERTIES
+  ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
+  LABELS restart TIMEOUT 120)
