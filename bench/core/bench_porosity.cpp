@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <tuple>
 #include <random>
 #include <vector>
@@ -81,6 +83,18 @@ double support_inside_box(int dim, double side, double radius) {
   return static_cast<double>(inside) / samples;
 }
 
+// PCDD_BENCH_SIMD=scalar|avx2|avx512 times one instruction set instead of the automatic
+// choice (bench/core/README.md compares them).
+void choose_instruction_set(pcdd::KernelPorosityEstimator& est) {
+  const char* v = std::getenv("PCDD_BENCH_SIMD");
+  if (v == nullptr) return;
+  const std::string s(v);
+  est.set_instruction_set(s == "scalar" ? pcdd::PorositySimd::scalar
+                          : s == "avx2" ? pcdd::PorositySimd::avx2
+                          : s == "avx512" ? pcdd::PorositySimd::avx512
+                                          : pcdd::PorositySimd::automatic);
+}
+
 void set_counters(benchmark::State& state, std::size_t n) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
   // Seconds per particle per call (printed with an SI prefix, e.g. "1.2u" = 1.2 µs).
@@ -94,7 +108,8 @@ void BM_CellList(benchmark::State& state) {
   const double phi = state.range(1) / 100.0;
   const std::size_t n = static_cast<std::size_t>(state.range(2));
   const Case c = make_case(dim, n, phi, state.range(3) != 0);
-  const pcdd::KernelPorosityEstimator est(c.options);
+  pcdd::KernelPorosityEstimator est(c.options);
+  choose_instruction_set(est);
   std::vector<double> sums;
   // Warm-up call: the estimator keeps its buffers between calls, as in a DEM run where it is
   // called every few steps; without it the first-touch page faults of ~50 MB of buffers at
@@ -139,7 +154,8 @@ void BM_RiserFill(benchmark::State& state) {
     o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});
     o.planes.push_back({Eigen::Vector3d(0, hgt, 0), Eigen::Vector3d(0, -1, 0)});
   }
-  const pcdd::KernelPorosityEstimator est(o);
+  pcdd::KernelPorosityEstimator est(o);
+  choose_instruction_set(est);
   const double filling = n * (kPi * kD * kD * kD / 6.0) / (w * hgt * kD);
   std::vector<double> sums;
   pcdd::PorosityResult r;

@@ -45,17 +45,15 @@ void CellList::build(const double* coords, std::size_t m, int dim, double min_ce
   for (int a = 0; a < dim; ++a)
     n_[a] = static_cast<std::size_t>(std::floor((hi[a] - lo_[a]) / edge_)) + 1;
 
-  const double inv_edge = 1.0 / edge_;
+  inv_edge_ = 1.0 / edge_;
   const std::size_t ncell = cell_count();
   cell_of_point_.resize(m);
   start_.assign(ncell + 1, 0);
   for (std::size_t k = 0; k < m; ++k) {
     const double* p = coords + k * stride;
     std::size_t c[3] = {0, 0, 0};
-    for (int a = 0; a < dim; ++a) {
-      // min() guards the top edge against rounding in (x − lo)/edge.
-      c[a] = std::min(static_cast<std::size_t>((p[a] - lo_[a]) * inv_edge), n_[a] - 1);
-    }
+    // cell_coordinate clamps the top edge against rounding in (x − lo)/edge.
+    for (int a = 0; a < dim; ++a) c[a] = cell_coordinate(a, p[a]);
     const std::size_t cell = index(c[0], c[1], c[2]);
     cell_of_point_[k] = static_cast<std::uint32_t>(cell);
     ++start_[cell + 1];

@@ -7,6 +7,7 @@
 
 #include "pcdd/errors.hpp"
 #include "pcdd/kernel.hpp"
+#include "porosity_pair_sums.hpp"
 
 namespace pcdd {
 namespace {
@@ -21,108 +22,55 @@ void require_finite_vector(const std::string& name, const Eigen::Vector3d& v) {
   if (!v.allFinite()) throw InvalidArgument(name, "must be finite");
 }
 
-// Cells per support length. Smaller cells cut the candidate pairs (the block of
-// (2·reach+1)^dim cells around a point's cell) that the support sphere fills: 16 % with one
-// cell per support, 27 % with two, 33 % with three; fewer rejected candidates outweigh the
-// more numerous, shorter runs. Measured (bench/core/README.md): 3 is fastest in 3D and on
-// par in 2D.
+// Cells per support length. The candidates of a point are whole cells, trimmed per row to the
+// part of the support that can reach the row (porosity_pair_sums.inc): smaller cells follow
+// the support's circle (sphere) more closely but make more, shorter rows. Measured
+// (bench/core/README.md).
 constexpr int kCellsPerSupport = 3;
 
-// QuinticKernel::shape for 0 <= q < 3 without branches: the truncated terms are zeroed by
-// max(·, 0), which gives bit-for-bit the same value as the piecewise form.
-inline double shape_inside_support(double q) {
-  const double a = 3.0 - q;
-  const double b = std::max(2.0 - q, 0.0);
-  const double c = std::max(1.0 - q, 0.0);
-  const double a2 = a * a, b2 = b * b, c2 = c * c;
-  return a2 * a2 * a - 6.0 * (b2 * b2 * b) + 15.0 * (c2 * c2 * c);
+detail::PairSumIsa to_detail(PorositySimd s) {
+  switch (s) {
+    case PorositySimd::scalar:
+      return detail::PairSumIsa::scalar;
+    case PorositySimd::avx2:
+      return detail::PairSumIsa::avx2;
+    case PorositySimd::avx512:
+      return detail::PairSumIsa::avx512;
+    case PorositySimd::automatic:
+      break;
+  }
+  return detail::best_pair_sum_isa();
 }
 
-// Unnormalised sums acc[k] = Σ_j w(|x_k − x_j| / h) W_j over points in cell order. Each pair
-// within the support is visited once (half of the neighbour cells, "Newton's third law") and
-// added to both ends; the self term is added separately. The neighbour points of a cell row
-// are contiguous in the sorted arrays (x runs fastest), so the inner loop streams memory.
-// Squared distances reject pairs beyond the support before the square root and the kernel.
-// pts: records of D + 1 doubles (coordinates, weight W_j), in cell order.
-template <int D>
-void pair_sums(const CellList& cells, int reach, const double* pts, double h, double* acc) {
-  constexpr int S = D + 1;
-  const double inv_h = 1.0 / h;
-  const double s2 = 9.0 * h * h;
-  const auto& n = cells.cells_per_axis();
-  const std::uint32_t* start = cells.cell_start().data();
-  const long nx = static_cast<long>(n[0]), ny = static_cast<long>(n[1]);
-  const long nz = D == 3 ? static_cast<long>(n[2]) : 1;
-  const long r = reach;
-  const double self = QuinticKernel::shape(0.0);
-
-  std::vector<std::size_t> run_begin, run_end;
-  for (long cz = 0; cz < nz; ++cz) {
-    for (long cy = 0; cy < ny; ++cy) {
-      for (long cx = 0; cx < nx; ++cx) {
-        const std::size_t c = cells.index(cx, cy, cz);
-        const std::size_t first = start[c], last = start[c + 1];
-        if (first == last) continue;
-        const long x0 = std::max(cx - r, 0L), x1 = std::min(cx + r, nx - 1);
-        // Forward rows: (dz > 0) or (dz = 0 and dy > 0), whole x range of the block.
-        run_begin.clear();
-        run_end.clear();
-        const long z1 = D == 3 ? std::min(cz + r, nz - 1) : cz;
-        for (long z = cz; z <= z1; ++z) {
-          const long y0 = z == cz ? cy + 1 : std::max(cy - r, 0L);
-          const long y1 = std::min(cy + r, ny - 1);
-          for (long y = y0; y <= y1; ++y) {
-            const std::size_t b = start[cells.index(x0, y, z)];
-            const std::size_t e = start[cells.index(x1, y, z) + 1];
-            if (b == e) continue;
-            run_begin.push_back(b);
-            run_end.push_back(e);
-          }
-        }
-        // Own row: the rest of this cell after the point, then the cells ahead in x.
-        const std::size_t own_end = start[cells.index(x1, cy, cz) + 1];
-        for (std::size_t i = first; i < last; ++i) {
-          const double* pi = pts + i * S;
-          const double wi = pi[D];
-          double acc_i = self * wi;
-          // Two passes per block of candidates: a branch-free compaction of the pairs inside
-          // the support, then the kernel on those only. The acceptance is 16–33 %, at random,
-          // so a branch per candidate would mispredict often.
-          auto visit = [&](std::size_t b, std::size_t e) {
-            constexpr std::size_t kBlock = 256;
-            std::uint32_t hit[kBlock];
-            double hit_r2[kBlock];
-            for (std::size_t b0 = b; b0 < e; b0 += kBlock) {
-              const std::size_t e0 = std::min(b0 + kBlock, e);
-              std::size_t count = 0;
-              for (std::size_t j = b0; j < e0; ++j) {
-                const double* pj = pts + j * S;
-                const double dx = pi[0] - pj[0];
-                const double dy = pi[1] - pj[1];
-                double r2 = dx * dx + dy * dy;
-                if (D == 3) {
-                  const double dz = pi[D - 1] - pj[D - 1];
-                  r2 += dz * dz;
-                }
-                hit[count] = static_cast<std::uint32_t>(j);
-                hit_r2[count] = r2;
-                count += r2 < s2 ? 1 : 0;
-              }
-              for (std::size_t t = 0; t < count; ++t) {
-                const std::size_t j = hit[t];
-                const double k = shape_inside_support(std::sqrt(hit_r2[t]) * inv_h);
-                acc_i += k * pts[j * S + D];
-                acc[j] += k * wi;
-              }
-            }
-          };
-          visit(i + 1, own_end);
-          for (std::size_t q = 0; q < run_begin.size(); ++q) visit(run_begin[q], run_end[q]);
-          acc[i] += acc_i;
-        }
-      }
-    }
+PorositySimd from_detail(detail::PairSumIsa s) {
+  switch (s) {
+    case detail::PairSumIsa::avx2:
+      return PorositySimd::avx2;
+    case detail::PairSumIsa::avx512:
+      return PorositySimd::avx512;
+    case detail::PairSumIsa::scalar:
+      break;
   }
+  return PorositySimd::scalar;
+}
+
+// Forward rows of the half (pair-once) search and their trimmed half-widths. `tol` is a
+// rounding margin on distances: a row or x range is kept whenever a pair inside the support
+// could, after rounding in the binning, fall in it.
+void forward_rows(int dim, long reach, double edge, double support, double tol,
+                  std::vector<detail::ForwardRow>& rows) {
+  rows.clear();
+  const double s2 = support * support;
+  auto gap = [&](long d) { return std::max(static_cast<double>(std::labs(d) - 1) * edge - tol, 0.0); };
+  auto add = [&](long dy, long dz) {
+    const double g2 = gap(dy) * gap(dy) + gap(dz) * gap(dz);
+    if (g2 >= s2) return;  // no point of that row can be within the support
+    rows.push_back({dy, dz, std::sqrt(s2 - g2) + tol});
+  };
+  for (long dy = 1; dy <= reach; ++dy) add(dy, 0);
+  if (dim == 3)
+    for (long dz = 1; dz <= reach; ++dz)
+      for (long dy = -reach; dy <= reach; ++dy) add(dy, dz);
 }
 
 // The evaluated particles are a prefix of all particles (the rest are MPI ghosts).
@@ -135,7 +83,7 @@ void require_eval_within_total(std::size_t n_eval, std::size_t n_total) {
 }  // namespace
 
 KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
-    : options_(std::move(options)) {
+    : options_(std::move(options)), simd_(from_detail(detail::best_pair_sum_isa())) {
   const PorosityOptions& o = options_;
   if (o.dim != 2 && o.dim != 3)
     throw InvalidArgument("dim", "must be 2 (quasi-2D slab) or 3, got " + std::to_string(o.dim));
@@ -235,6 +183,31 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* diame
   append_wall_mirrors(dim, stride, mirror_planes_, mirror_cylinders_, support(), points);
 }
 
+bool KernelPorosityEstimator::instruction_set_available(PorositySimd simd) {
+  return simd == PorositySimd::automatic || detail::pair_sum_isa_available(to_detail(simd));
+}
+
+void KernelPorosityEstimator::set_instruction_set(PorositySimd simd) {
+  if (!instruction_set_available(simd))
+    throw InvalidArgument("instruction_set", std::string("this CPU lacks ") +
+                                                 porosity_simd_name(simd));
+  simd_ = from_detail(to_detail(simd));
+}
+
+const char* porosity_simd_name(PorositySimd simd) {
+  switch (simd) {
+    case PorositySimd::automatic:
+      return "automatic";
+    case PorositySimd::scalar:
+      return "scalar";
+    case PorositySimd::avx2:
+      return "AVX2+FMA";
+    case PorositySimd::avx512:
+      return "AVX-512F";
+  }
+  return "?";
+}
+
 void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diameters,
                                          std::size_t n_eval, std::size_t n_total,
                                          std::vector<double>& sums) const {
@@ -246,29 +219,69 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   // Cells of edge >= support / kCellsPerSupport; the 1e-9 margin keeps every pair closer
   // than the support within `reach` cells of each other despite rounding in the binning.
   const double s = support();
-  work_.cells.build(work_.points.data(), m, dim, s / kCellsPerSupport * (1.0 + 1e-9), stride);
-  const int reach = static_cast<int>(std::ceil(s / work_.cells.cell_size()));
-
-  // Copy the records into cell order: neighbours then sit next to each other in memory.
-  const std::vector<std::uint32_t>& order = work_.cells.order();
-  work_.sorted_points.resize(m * stride);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double* from = &work_.points[order[k] * stride];
-    std::copy(from, from + stride, &work_.sorted_points[k * stride]);
+  CellList& cells = work_.cells;
+  cells.build(work_.points.data(), m, dim, s / kCellsPerSupport * (1.0 + 1e-9), stride);
+  const double edge = cells.cell_size();
+  const long reach = static_cast<long>(std::ceil(s / edge));
+  // Rounding margin for the trimmed ranges: far above the rounding of (x − lo)/edge for any
+  // coordinate magnitude the grid can resolve, far below a cell.
+  double extent = 0.0;
+  for (int a = 0; a < dim; ++a) {
+    const double lo = cells.lower_corner()[a];
+    extent = std::max({extent, std::abs(lo),
+                       std::abs(lo + edge * static_cast<double>(cells.cells_per_axis()[a]))});
   }
-  work_.sorted_sums.assign(m, 0.0);
-  if (dim == 2)
-    pair_sums<2>(work_.cells, reach, work_.sorted_points.data(), options_.h,
-                 work_.sorted_sums.data());
-  else
-    pair_sums<3>(work_.cells, reach, work_.sorted_points.data(), options_.h,
-                 work_.sorted_sums.data());
+  const double tol = 1e-6 * edge + 1e-12 * extent;
+
+  // Copy the points into cell order, one array per coordinate and for the weight: the
+  // neighbours of a row are then contiguous and read as whole vectors. Padding past the end
+  // (outside every support, weight 0) lets a vector step overrun the last run; its lanes are
+  // masked. The padding is no farther than the points are from each other, so its kernel
+  // (computed, then discarded) cannot overflow: OpenFOAM traps floating-point overflow. Every
+  // block starts on a 64-byte boundary, so steps at multiples of 8 points are aligned.
+  const std::vector<std::uint32_t>& order = cells.order();
+  constexpr std::size_t kVector = 8;  // doubles per 64 bytes
+  const std::size_t block = (m + detail::kPairSumPadding + kVector - 1) / kVector * kVector;
+  std::vector<double>& buf = work_.sorted;
+  buf.resize(5 * block + kVector);
+  const std::size_t misalign =
+      (reinterpret_cast<std::uintptr_t>(buf.data()) / sizeof(double)) % kVector;
+  double* base = buf.data() + (misalign == 0 ? 0 : kVector - misalign);
+  double* const sx = base;
+  double* const sy = base + block;
+  double* const sz = base + 2 * block;
+  double* const sw = base + 3 * block;
+  double* const acc = base + 4 * block;
+  const double far = 2.0 * extent + 10.0 * s;
+  auto fill = [&](double* v, int field, double pad) {
+    for (std::size_t k = 0; k < m; ++k) v[k] = work_.points[order[k] * stride + field];
+    std::fill(v + m, v + block, pad);
+  };
+  fill(sx, 0, far);
+  fill(sy, 1, far);
+  if (dim == 3) fill(sz, 2, far);
+  fill(sw, dim, 0.0);
+  std::fill(acc, acc + block, 0.0);
+
+  detail::PairSumInput in;
+  in.cells = &cells;
+  in.x = sx;
+  in.y = sy;
+  in.z = dim == 3 ? sz : nullptr;
+  in.weight = sw;
+  in.acc = acc;
+  in.h = options_.h;
+  in.own_half_width = s + tol;
+  forward_rows(dim, reach, edge, s, tol, work_.rows);
+  in.rows = work_.rows.data();
+  in.row_count = work_.rows.size();
+  detail::pair_sums(to_detail(simd_), dim, in);
 
   // Back to input order; only the evaluated particles are returned.
   const double sigma = QuinticKernel(dim, options_.h).sigma();
   sums.resize(n_eval);
   for (std::size_t k = 0; k < m; ++k)
-    if (order[k] < n_eval) sums[order[k]] = sigma * work_.sorted_sums[k];
+    if (order[k] < n_eval) sums[order[k]] = sigma * acc[k];
 }
 
 void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const double* diameters,
@@ -298,9 +311,16 @@ void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const do
 
 PorosityResult KernelPorosityEstimator::porosity_from_sums(const std::vector<double>& sums,
                                                            double lambda) const {
-  require_positive("lambda", lambda);
   PorosityResult result;
+  porosity_from_sums(sums, lambda, result);
+  return result;
+}
+
+void KernelPorosityEstimator::porosity_from_sums(const std::vector<double>& sums, double lambda,
+                                                 PorosityResult& result) const {
+  require_positive("lambda", lambda);
   result.porosity.resize(sums.size());
+  result.clamped = 0;
   const double floor = options_.porosity_floor;
   for (std::size_t i = 0; i < sums.size(); ++i) {
     const double eps = 1.0 - lambda * sums[i];
@@ -311,7 +331,6 @@ PorosityResult KernelPorosityEstimator::porosity_from_sums(const std::vector<dou
       result.porosity[i] = eps;
     }
   }
-  return result;
 }
 
 PorosityResult KernelPorosityEstimator::compute(const double* xyz, const double* diameters,

@@ -5,32 +5,33 @@
 namespace pcdd {
 namespace {
 
-// Appends a copy of record k with its coordinates replaced by image[0..dim).
-void push_image(int dim, int stride, std::size_t k, const double* image,
-                std::vector<double>& records) {
-  for (int a = 0; a < dim; ++a) records.push_back(image[a]);
-  for (int a = dim; a < stride; ++a) records.push_back(records[k * stride + a]);
-}
-
+// Images are written into room made at the end of `records` for one image per point (the
+// most a wall can add), then the unused room is cut off: no per-value push_back, and the
+// caller's buffer keeps its capacity between calls.
 void mirror_plane(int dim, int stride, const MirrorPlane& w, double reach,
                   std::vector<double>& records) {
   const std::size_t m = records.size() / stride;  // images of this wall are not mirrored again
+  records.resize(2 * m * stride);
+  double* out = records.data() + m * stride;
   for (std::size_t k = 0; k < m; ++k) {
-    const double* x = &records[k * stride];
+    const double* x = records.data() + k * stride;
     double delta = 0.0;
     for (int a = 0; a < dim; ++a) delta += (x[a] - w.point[a]) * w.unit_normal[a];
     if (delta < 0.0 || delta >= reach) continue;  // outside the wall, or beyond the support
-    double image[3];
-    for (int a = 0; a < dim; ++a) image[a] = x[a] - 2.0 * delta * w.unit_normal[a];
-    push_image(dim, stride, k, image, records);
+    for (int a = 0; a < dim; ++a) out[a] = x[a] - 2.0 * delta * w.unit_normal[a];
+    for (int a = dim; a < stride; ++a) out[a] = x[a];
+    out += stride;
   }
+  records.resize(static_cast<std::size_t>(out - records.data()));
 }
 
 void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
                      std::vector<double>& records) {
   const std::size_t m = records.size() / stride;
+  records.resize(2 * m * stride);
+  double* out = records.data() + m * stride;
   for (std::size_t k = 0; k < m; ++k) {
-    const double* x = &records[k * stride];
+    const double* x = records.data() + k * stride;
     double radial[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < dim; ++a) radial[a] = x[a] - w.axis_point[a];
     if (dim == 3) {
@@ -46,15 +47,16 @@ void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
     // support, where no mirror is meaningful anyway.
     if (delta < 0.0 || delta >= reach || rho == 0.0) continue;
     const double shift = 2.0 * delta / rho;  // moves the point from radius ρ to 2R − ρ
-    double image[3];
-    for (int a = 0; a < dim; ++a) image[a] = x[a] + shift * radial[a];
-    push_image(dim, stride, k, image, records);
+    for (int a = 0; a < dim; ++a) out[a] = x[a] + shift * radial[a];
+    for (int a = dim; a < stride; ++a) out[a] = x[a];
     // Polar Jacobian: the map ρ → 2R − ρ keeps dρ and dθ, so a ring of area ρ dρ dθ maps to
     // one of area (2R − ρ) dρ dθ. Weighting the image by (2R − ρ)/ρ makes images of a uniform
     // fill as dense as the fill itself; unweighted they would be sparser by ρ/(2R − ρ) and a
     // particle at the wall would lose ≈ 0.87 d/R of its kernel sum.
-    if (stride > dim) records[records.size() - stride + dim] *= (2.0 * w.radius - rho) / rho;
+    if (stride > dim) out[dim] *= (2.0 * w.radius - rho) / rho;
+    out += stride;
   }
+  records.resize(static_cast<std::size_t>(out - records.data()));
 }
 
 }  // namespace

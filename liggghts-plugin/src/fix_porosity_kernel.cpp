@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "atom.h"
@@ -132,6 +133,7 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
   global_freq = 1;  // lambda and the clamp counts are defined at every step
   extvector = 0;
   create_attribute = 1;
+  restart_global = 1;  // λ survives write_restart / read_restart (write_restart, restart)
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -144,6 +146,78 @@ FixPorosityKernel::~FixPorosityKernel() {
 }
 
 int FixPorosityKernel::setmask() { return END_OF_STEP; }
+
+namespace {
+// Layout of the global restart record (doubles). Bump kRestartFormat when it changes.
+constexpr double kRestartFormat = 1.0;
+enum RestartField {
+  kFormat, kLambdaKnown, kLambda, kH, kDim, kNormal, kThickness, kClampedTotal, kEvaluations,
+  kRestartSize
+};
+}  // namespace
+
+void FixPorosityKernel::write_restart(FILE* fp) {
+  double list[kRestartSize];
+  list[kFormat] = kRestartFormat;
+  list[kLambdaKnown] = lambda_known_ ? 1.0 : 0.0;
+  list[kLambda] = lambda_;
+  list[kH] = options_.h;
+  list[kDim] = options_.dim;
+  list[kNormal] = options_.slab_normal_axis;
+  list[kThickness] = options_.slab_thickness;
+  list[kClampedTotal] = static_cast<double>(clamped_total_);
+  list[kEvaluations] = static_cast<double>(evaluations_);
+  if (comm->me == 0) {
+    const int size = static_cast<int>(sizeof(list));
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(list, sizeof(double), kRestartSize, fp);
+  }
+}
+
+// Called by LIGGGHTS (Modify::add_fix) right after the constructor when the restart file holds
+// the state of a fix with this ID and style.
+void FixPorosityKernel::restart(char* buf) {
+  double list[kRestartSize];
+  std::memcpy(list, buf, sizeof(list));
+  if (list[kFormat] != kRestartFormat)
+    fatal(error, "fix porosity/kernel: the restart file's state of fix " + std::string(id) +
+                     " has format " + fmt(list[kFormat]) + ", this build reads format " +
+                     fmt(kRestartFormat));
+  // λ belongs to the kernel it was calibrated with: refuse to carry it over to another one.
+  auto mismatch = [&](const char* keyword, double stored, double now) {
+    fatal(error, std::string("fix porosity/kernel: keyword '") + keyword + "' is " + fmt(now) +
+                     " but fix " + id + " in the restart file had " + fmt(stored) +
+                     "; its lambda belongs to that kernel: use the same settings, or another fix "
+                     "ID to calibrate anew");
+  };
+  if (std::abs(list[kH] - options_.h) > 1e-12 * options_.h) mismatch("h", list[kH], options_.h);
+  if (list[kDim] != options_.dim) mismatch("dim", list[kDim], options_.dim);
+  if (options_.dim == 2) {
+    if (list[kNormal] != options_.slab_normal_axis)
+      mismatch("normal", list[kNormal], options_.slab_normal_axis);
+    if (std::abs(list[kThickness] - options_.slab_thickness) > 1e-12 * options_.slab_thickness)
+      mismatch("thickness", list[kThickness], options_.slab_thickness);
+  }
+  clamped_total_ = static_cast<long>(list[kClampedTotal]);
+  evaluations_ = static_cast<long>(list[kEvaluations]);
+  std::string line;
+  if (list[kLambdaKnown] == 0.0) {
+    line = "fix porosity/kernel: the restart file holds no lambda for fix " + std::string(id) +
+           " (never evaluated): lambda as set by this command\n";
+  } else if (!calibrate_) {
+    line = "fix porosity/kernel: lambda " + fmt(lambda_) + " given explicitly; the restart file's " +
+           fmt(list[kLambda]) + " is not used\n";
+  } else {
+    lambda_ = list[kLambda];
+    lambda_known_ = true;
+    line = "fix porosity/kernel: lambda = " + fmt(lambda_) +
+           " restored from the restart file (not recalibrated)\n";
+  }
+  if (comm->me == 0) {
+    if (screen) std::fputs(line.c_str(), screen);
+    if (logfile) std::fputs(line.c_str(), logfile);
+  }
+}
 
 double FixPorosityKernel::extend_cut_ghost() {
   // LIGGGHTS' granular communication acquires ghosts within cut/2 + skin/2 of a sub-domain,
@@ -262,9 +336,9 @@ void FixPorosityKernel::evaluate() {
     }
   }
 
-  const PorosityResult result = estimator_->porosity_from_sums(sums_, lambda_);
-  for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result.porosity[k];
-  long local_clamped = static_cast<long>(result.clamped), clamped = 0;
+  estimator_->porosity_from_sums(sums_, lambda_, result_);
+  for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result_.porosity[k];
+  long local_clamped = static_cast<long>(result_.clamped), clamped = 0;
   MPI_Allreduce(&local_clamped, &clamped, 1, MPI_LONG, MPI_SUM, world);
   clamped_last_ = clamped;
   clamped_total_ += clamped;

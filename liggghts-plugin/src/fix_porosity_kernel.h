@@ -7,6 +7,9 @@
 // KernelPorosityEstimator from the positions of the local particles and their ghosts.
 // Per-atom vector f_ID (dump custom, other fixes); global vector f_ID[1] = λ,
 // f_ID[2] = clamps at the last evaluation, f_ID[3] = clamps in total.
+// Global restart state: a calibrated λ (and the clamp totals) written by write_restart and
+// restored when a fix of the same ID is defined after read_restart, so a restarted run is not
+// recalibrated on the configuration it restarts from.
 // Doc: liggghts-plugin/doc/fix_porosity_kernel.txt
 #include <memory>
 #include <vector>
@@ -28,6 +31,8 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   void post_run() override;
   double compute_vector(int i) override;
   double extend_cut_ghost() override;
+  void write_restart(FILE* fp) override;
+  void restart(char* buf) override;
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
@@ -61,6 +66,7 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
 
   std::vector<double> xyz_, diameters_, sums_;
   std::vector<int> local_index_;
+  PorosityResult result_;  // reused between evaluations
 };
 
 }  // namespace pcdd::liggghts

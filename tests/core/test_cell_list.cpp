@@ -72,6 +72,30 @@ TEST(CellList, EmptyAndSinglePoint) {
   check_binning({0.5, 0.25}, 2, 1.0);
 }
 
+// cell_coordinate is the binning the estimator trims its search ranges with: inside the grid
+// it is floor((x − lo) / edge), outside it clamps to the first and last cell.
+TEST(CellList, CellCoordinateMatchesTheBinsAndClamps) {
+  const std::vector<double> c = {0.0, 0.0, 1.0, 0.5, 2.5, 1.5, 0.3, 0.9};  // 2D, x in [0, 2.5]
+  pcdd::CellList cl;
+  cl.build(c.data(), c.size() / 2, 2, 0.5);
+  const std::size_t nx = cl.cells_per_axis()[0];
+  ASSERT_EQ(nx, 6u);  // floor(2.5 / 0.5) + 1
+  EXPECT_DOUBLE_EQ(cl.lower_corner()[0], 0.0);
+  EXPECT_EQ(cl.cell_coordinate(0, 0.0), 0u);
+  EXPECT_EQ(cl.cell_coordinate(0, 0.74), 1u);
+  EXPECT_EQ(cl.cell_coordinate(0, 1.26), 2u);
+  EXPECT_EQ(cl.cell_coordinate(0, 2.5), 5u);
+  EXPECT_EQ(cl.cell_coordinate(0, -3.0), 0u);        // below the grid
+  EXPECT_EQ(cl.cell_coordinate(0, 1e300), nx - 1);   // above it
+  EXPECT_EQ(cl.cell_coordinate(0, std::nan("")), 0u);
+  // Every point's bin along x is its cell_coordinate.
+  const auto& order = cl.order();
+  const auto& start = cl.cell_start();
+  for (std::size_t cell = 0; cell < cl.cell_count(); ++cell)
+    for (std::size_t k = start[cell]; k < start[cell + 1]; ++k)
+      EXPECT_EQ(cell % nx, cl.cell_coordinate(0, c[2 * order[k]]));
+}
+
 TEST(CellList, RejectsBadArguments) {
   pcdd::CellList cl;
   const double p[3] = {0, 0, 0};

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -119,6 +121,75 @@ TEST(PorosityEstimator, CellListEqualsBruteForceIn3D) {
   std::vector<double> fast;
   est.solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), fast);
   expect_relative_equal(fast, reference_sums(o, p), 1e-12);
+}
+
+// Every instruction set of the kernel sum this CPU has (scalar always; AVX2 and AVX-512 where
+// present) against the independent O(N²) reference: 2D and 3D, with walls, unequal sizes, a
+// dense cluster (runs of candidates much longer than a vector) and a lattice whose points sit
+// exactly on cell boundaries.
+TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
+  struct Scene {
+    const char* name;
+    pcdd::PorosityOptions options;
+    Particles particles;
+  };
+  std::vector<Scene> scenes;
+  {
+    pcdd::PorosityOptions o = options_2d();
+    // One slanted wall (the reference mirrors across at most one wall: no corners).
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.2, 0)});
+    scenes.push_back({"2D random, one wall", o, random_box(2500, 60 * kD, 40 * kD, kD, 21)});
+  }
+  {
+    pcdd::PorosityOptions o = options_3d();
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+    scenes.push_back({"3D random, one wall", o, random_box(2500, 25 * kD, 20 * kD, 30 * kD, 22)});
+  }
+  // 600 particles within 4 d: every candidate run holds hundreds of points.
+  scenes.push_back({"2D dense cluster", options_2d(), random_box(600, 4 * kD, 4 * kD, kD, 23)});
+  scenes.push_back({"3D dense cluster", options_3d(), random_box(600, 4 * kD, 4 * kD, 4 * kD, 24)});
+  {
+    // Square lattice of spacing h/4: with cells of support/3 = h, points lie on cell edges.
+    Particles p;
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 30; ++j) {
+        p.xyz.insert(p.xyz.end(), {i * 0.625 * kD, j * 0.625 * kD, 0.0});
+        p.d.push_back(kD);
+      }
+    scenes.push_back({"2D lattice on cell edges", options_2d(), p});
+  }
+  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
+                                     pcdd::PorositySimd::avx512};
+  int tried = 0;
+  for (pcdd::PorositySimd simd : sets) {
+    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) {
+      std::printf("instruction set %s: not on this CPU, skipped\n", pcdd::porosity_simd_name(simd));
+      continue;
+    }
+    ++tried;
+    for (const Scene& sc : scenes) {
+      SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
+      pcdd::KernelPorosityEstimator est(sc.options);
+      est.set_instruction_set(simd);
+      EXPECT_EQ(est.instruction_set(), simd);
+      std::vector<double> fast;
+      // No floating-point exception on the way, not even in discarded vector lanes: OpenFOAM
+      // (pcddFoam's kernel porosity) runs with overflow, invalid and divide-by-zero trapped.
+      std::feclearexcept(FE_ALL_EXCEPT);
+      est.solid_sums(sc.particles.xyz.data(), sc.particles.d.data(), sc.particles.size(),
+                     sc.particles.size(), fast);
+      EXPECT_FALSE(std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO))
+          << "overflow " << bool(std::fetestexcept(FE_OVERFLOW)) << ", invalid "
+          << bool(std::fetestexcept(FE_INVALID)) << ", divide by zero "
+          << bool(std::fetestexcept(FE_DIVBYZERO));
+      expect_relative_equal(fast, reference_sums(sc.options, sc.particles), 1e-12);
+    }
+  }
+  EXPECT_GE(tried, 1);
+  // The automatic choice is one of the available sets, never "automatic" itself.
+  const pcdd::KernelPorosityEstimator est(options_2d());
+  EXPECT_NE(est.instruction_set(), pcdd::PorositySimd::automatic);
+  EXPECT_TRUE(pcdd::KernelPorosityEstimator::instruction_set_available(est.instruction_set()));
 }
 
 TEST(PorosityEstimator, OnePlaneWallEqualsIndependentReference) {

@@ -53,5 +53,9 @@ pcdd_liggghts_test(porosity_mpi_np2_equals_np1
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py mpi ${_pcdd} ${_inputs}
   ${_work}/porosity_mpi)
 set_tests_properties(liggghts.porosity_mpi_np2_equals_np1 PROPERTIES PROCESSORS 2)
+# A calibrated lambda survives write_restart / read_restart; epsilon_i bitwise as continuing.
+pcdd_liggghts_test(porosity_restart_keeps_lambda
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity_restart.py ${_pcdd} ${_inputs}
+  ${_work}/porosity_restart)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cases.cmake)

@@ -35,10 +35,21 @@ class CellList {
   // are order()[cell_start()[c]] ... order()[cell_start()[c+1] − 1].
   const std::vector<std::uint32_t>& order() const { return order_; }
   const std::vector<std::uint32_t>& cell_start() const { return start_; }
+  // Lower corner of the grid (the bounding box minimum of the last build).
+  const std::array<double, 3>& lower_corner() const { return lo_; }
+  // Cell coordinate along `axis` of a position x, clamped to the grid: the binning of build()
+  // uses exactly this, so a caller that trims a search range with it agrees with the bins.
+  std::size_t cell_coordinate(int axis, double x) const {
+    const double t = (x - lo_[axis]) * inv_edge_;
+    const double top = static_cast<double>(n_[axis] - 1);
+    if (!(t > 0.0)) return 0;  // below the grid (or NaN): first cell
+    return t >= top ? n_[axis] - 1 : static_cast<std::size_t>(t);
+  }
 
  private:
   int dim_ = 3;
   double edge_ = 0.0;
+  double inv_edge_ = 0.0;
   std::array<double, 3> lo_{{0.0, 0.0, 0.0}};
   std::array<std::size_t, 3> n_{{1, 1, 1}};
   std::vector<std::uint32_t> cell_of_point_;

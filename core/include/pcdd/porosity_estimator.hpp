@@ -1,7 +1,8 @@
 #pragma once
 // Kernel (SPH-like) estimate of the local porosity at every particle (DESIGN §1.1):
 //   ε_i = 1 − λ Σ_j W(|r_i − r_j|, h) V_j / t,   j = i included, mirrors across walls included.
-// O(N) cell-list neighbour search. Adapters (LIGGGHTS fix, OpenFOAM side) call this; it knows
+// O(N) cell-list neighbour search, each pair once, vectorised (AVX-512 / AVX2+FMA chosen at
+// run time, portable code otherwise; core/src/porosity_pair_sums.*). Adapters (LIGGGHTS fix, OpenFOAM side) call this; it knows
 // neither code. Under MPI an adapter passes its local particles followed by its ghosts; the
 // ghosts must cover the support 3h beyond the sub-domain (LIGGGHTS: comm_modify cutoff >= 3h)
 // for the local sums to equal the serial ones.
@@ -22,6 +23,15 @@
 #include "pcdd/wall_mirrors.hpp"
 
 namespace pcdd {
+namespace detail {
+// A row of cells ahead of a point's own row in the pair-once search (core/src/
+// porosity_pair_sums.inc): offsets along the two slower grid axes, and the half-width along x
+// of the part of the support that can reach that row, enlarged by a rounding margin.
+struct ForwardRow {
+  long dy, dz;
+  double half_width;
+};
+}  // namespace detail
 
 // Planar wall: the particle side is (x − point)·normal >= 0 (normal need not be unit length).
 struct PlaneWall {
@@ -55,12 +65,20 @@ struct PorosityResult {
 // not reallocate (capacity only grows).
 struct PorosityWorkspace {
   // Records of dim + 1 doubles per point: working-frame coordinates, then V_j / t. The data
-  // come first, then the wall images. Coordinates and weight share a cache line.
+  // come first, then the wall images.
   std::vector<double> points;
   CellList cells;
-  std::vector<double> sorted_points;  // the same records in cell order, for cache locality
-  std::vector<double> sorted_sums;    // unnormalised sums per sorted point
+  // The same points in cell order as blocks x, y, z, V_j / t and the unnormalised sums, each
+  // block aligned to 64 bytes and padded, so that the neighbours of a row of cells are read
+  // as whole aligned vectors.
+  std::vector<double> sorted;
+  std::vector<detail::ForwardRow> rows;
 };
+
+// Instruction sets of the kernel sum. `automatic` (the default) takes the fastest the CPU
+// has; the others are for tests and benchmarks. All give the same sums up to rounding.
+enum class PorositySimd { automatic, scalar, avx2, avx512 };
+const char* porosity_simd_name(PorositySimd simd);
 
 // The working frame and mirror walls are derived from the options once, in the constructor.
 // Not thread-safe: one estimator holds one workspace; use one estimator per thread.
@@ -86,8 +104,17 @@ class KernelPorosityEstimator {
   void solid_sums_brute_force(const double* xyz, const double* diameters, std::size_t n_eval,
                               std::size_t n_total, std::vector<double>& sums) const;
 
+  // The instruction set of the kernel sum: the fastest available unless set; set_instruction_set
+  // throws InvalidArgument("instruction_set") when the CPU lacks it.
+  static bool instruction_set_available(PorositySimd simd);
+  void set_instruction_set(PorositySimd simd);
+  PorositySimd instruction_set() const { return simd_; }
+
   // ε_i = max(1 − λ S_i, porosity_floor), counting clamps. λ > 0.
   PorosityResult porosity_from_sums(const std::vector<double>& sums, double lambda) const;
+  // The same into `result`, reusing its storage (for callers that evaluate every few steps).
+  void porosity_from_sums(const std::vector<double>& sums, double lambda,
+                          PorosityResult& result) const;
 
   // solid_sums + porosity_from_sums for a serial set (n_eval = n_total = n).
   PorosityResult compute(const double* xyz, const double* diameters, std::size_t n,
@@ -101,6 +128,7 @@ class KernelPorosityEstimator {
   int axes_[3] = {0, 1, 2};  // working-frame axis k is input axis axes_[k] (2D: in-plane axes)
   std::vector<MirrorPlane> mirror_planes_;
   std::vector<MirrorCylinder> mirror_cylinders_;
+  PorositySimd simd_ = PorositySimd::scalar;  // the one in use (never `automatic`)
   mutable PorosityWorkspace work_;
 };
 

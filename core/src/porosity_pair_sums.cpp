@@ -1,0 +1,170 @@
+// The porosity pair sum compiled three times: portable scalar code, AVX2 + FMA (4 lanes) and
+// AVX-512 (8 lanes), each in its own `#pragma GCC target` region so that no global -march
+// flag is needed; best_pair_sum_isa() picks one from what the CPU reports at run time. The
+// three give the same sums up to rounding (summation order, fused multiply–add): tests check
+// each available one against the brute-force sum to 1e-12.
+#include "porosity_pair_sums.hpp"
+
+#include <immintrin.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace pcdd::detail {
+namespace {
+
+// One lane: the reference implementation, and the path for CPUs without AVX2.
+struct Scalar {
+  using vec = double;
+  using mask = bool;
+  static constexpr std::size_t L = 1;
+  static vec set1(double v) { return v; }
+  static vec load(const double* p) { return *p; }
+  static void store(double* p, vec v) { *p = v; }
+  static vec add(vec a, vec b) { return a + b; }
+  static vec sub(vec a, vec b) { return a - b; }
+  static vec mul(vec a, vec b) { return a * b; }
+  static vec fmadd(vec a, vec b, vec c) { return a * b + c; }
+  static vec max(vec a, vec b) { return a > b ? a : b; }
+  static vec sqrt(vec a) { return std::sqrt(a); }
+  static mask less(vec a, vec b) { return a < b; }
+  static mask lanes(std::size_t j, std::size_t b, std::size_t e) { return j >= b && j < e; }
+  static mask mask_and(mask a, mask b) { return a && b; }
+  static bool none(mask m) { return !m; }
+  static vec select(mask m, vec v) { return m ? v : 0.0; }
+  static double sum(vec v) { return v; }
+};
+using V = Scalar;
+#include "porosity_pair_sums.inc"
+
+void run_scalar(int dim, const PairSumInput& in) {
+  if (dim == 2) pair_sums_impl<2>(in);
+  else pair_sums_impl<3>(in);
+}
+
+}  // namespace
+
+namespace avx2 {
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+namespace {
+struct V256 {
+  using vec = __m256d;
+  using mask = __m256d;  // all-ones lanes where true
+  static constexpr std::size_t L = 4;
+  static vec set1(double v) { return _mm256_set1_pd(v); }
+  static vec load(const double* p) { return _mm256_loadu_pd(p); }
+  static void store(double* p, vec v) { _mm256_storeu_pd(p, v); }
+  static vec add(vec a, vec b) { return _mm256_add_pd(a, b); }
+  static vec sub(vec a, vec b) { return _mm256_sub_pd(a, b); }
+  static vec mul(vec a, vec b) { return _mm256_mul_pd(a, b); }
+  static vec fmadd(vec a, vec b, vec c) { return _mm256_fmadd_pd(a, b, c); }
+  static vec max(vec a, vec b) { return _mm256_max_pd(a, b); }
+  static vec sqrt(vec a) { return _mm256_sqrt_pd(a); }
+  static mask less(vec a, vec b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+  // Lanes of the step at j (an aligned start) that hold points of the run [b, e).
+  static mask lanes(std::size_t j, std::size_t b, std::size_t e) {
+    if (j >= b && j + L <= e) return _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    const __m256d lane = _mm256_add_pd(_mm256_set_pd(3.0, 2.0, 1.0, 0.0),
+                                       _mm256_set1_pd(static_cast<double>(j)));
+    return _mm256_and_pd(
+        _mm256_cmp_pd(lane, _mm256_set1_pd(static_cast<double>(b)), _CMP_GE_OQ),
+        _mm256_cmp_pd(lane, _mm256_set1_pd(static_cast<double>(e)), _CMP_LT_OQ));
+  }
+  static mask mask_and(mask a, mask b) { return _mm256_and_pd(a, b); }
+  static constexpr bool none(mask) { return false; }  // not worth a branch for 4 lanes
+  static vec select(mask m, vec v) { return _mm256_and_pd(m, v); }
+  static double sum(vec v) {
+    const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+    return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+  }
+};
+using V = V256;
+#include "porosity_pair_sums.inc"
+}  // namespace
+void run(int dim, const PairSumInput& in) {
+  if (dim == 2) pair_sums_impl<2>(in);
+  else pair_sums_impl<3>(in);
+}
+#pragma GCC pop_options
+}  // namespace avx2
+
+namespace avx512 {
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+namespace {
+struct V512 {
+  using vec = __m512d;
+  using mask = __mmask8;
+  static constexpr std::size_t L = 8;
+  static vec set1(double v) { return _mm512_set1_pd(v); }
+  static vec load(const double* p) { return _mm512_loadu_pd(p); }
+  static void store(double* p, vec v) { _mm512_storeu_pd(p, v); }
+  static vec add(vec a, vec b) { return _mm512_add_pd(a, b); }
+  static vec sub(vec a, vec b) { return _mm512_sub_pd(a, b); }
+  static vec mul(vec a, vec b) { return _mm512_mul_pd(a, b); }
+  static vec fmadd(vec a, vec b, vec c) { return _mm512_fmadd_pd(a, b, c); }
+  // The all-lanes masked forms: GCC 12's unmasked ones start from _mm512_undefined_pd(), which
+  // -Wmaybe-uninitialized reports once inlined. Same instructions.
+  static vec max(vec a, vec b) { return _mm512_maskz_max_pd(0xFF, a, b); }
+  static vec sqrt(vec a) { return _mm512_maskz_sqrt_pd(0xFF, a); }
+  static mask less(vec a, vec b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+  static mask lanes(std::size_t j, std::size_t b, std::size_t e) {
+    const unsigned lo = b > j ? static_cast<unsigned>(b - j) : 0u;  // < L
+    const unsigned hi = e - j >= L ? 0xFFu : (1u << (e - j)) - 1u;
+    return static_cast<mask>(hi & ~((1u << lo) - 1u));
+  }
+  static mask mask_and(mask a, mask b) { return static_cast<mask>(a & b); }
+  static constexpr bool none(mask) { return false; }  // not worth a branch for 8 lanes
+  static vec select(mask m, vec v) { return _mm512_maskz_mov_pd(m, v); }
+  static double sum(vec v) {
+    const __m256d h = _mm256_add_pd(_mm512_maskz_extractf64x4_pd(0xFF, v, 0),
+                                      _mm512_maskz_extractf64x4_pd(0xFF, v, 1));
+    const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
+    return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+  }
+};
+using V = V512;
+#include "porosity_pair_sums.inc"
+}  // namespace
+void run(int dim, const PairSumInput& in) {
+  if (dim == 2) pair_sums_impl<2>(in);
+  else pair_sums_impl<3>(in);
+}
+#pragma GCC pop_options
+}  // namespace avx512
+
+bool pair_sum_isa_available(PairSumIsa isa) {
+  switch (isa) {
+    case PairSumIsa::scalar:
+      return true;
+    case PairSumIsa::avx2:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case PairSumIsa::avx512:
+      return __builtin_cpu_supports("avx512f");
+  }
+  return false;
+}
+
+PairSumIsa best_pair_sum_isa() {
+  if (pair_sum_isa_available(PairSumIsa::avx512)) return PairSumIsa::avx512;
+  if (pair_sum_isa_available(PairSumIsa::avx2)) return PairSumIsa::avx2;
+  return PairSumIsa::scalar;
+}
+
+void pair_sums(PairSumIsa isa, int dim, const PairSumInput& in) {
+  switch (isa) {
+    case PairSumIsa::avx512:
+      avx512::run(dim, in);
+      return;
+    case PairSumIsa::avx2:
+      avx2::run(dim, in);
+      return;
+    case PairSumIsa::scalar:
+      break;
+  }
+  run_scalar(dim, in);
+}
+
+}  // namespace pcdd::detail

@@ -1,0 +1,39 @@
+#pragma once
+// Internal to pcdd::core: the inner kernel sum of the porosity estimator (DESIGN §1.1),
+// compiled once per instruction set (porosity_pair_sums.cpp) and picked at run time, so that
+// the library needs no -march flag and still uses AVX2 / AVX-512 where the CPU has them.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "pcdd/cell_list.hpp"
+#include "pcdd/porosity_estimator.hpp"  // detail::ForwardRow
+
+namespace pcdd::detail {
+
+// Points in cell order as separate arrays (x, y, z, weight V_j/t), each padded with at least
+// kPairSumPadding entries after the last point so that whole vectors can be read past the end
+// of a run; acc (padded the same) receives the unnormalised sums Σ_j w(r/h) V_j/t.
+struct PairSumInput {
+  const CellList* cells = nullptr;
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* z = nullptr;  // 3D only
+  const double* weight = nullptr;
+  double* acc = nullptr;
+  double h = 0.0;
+  double own_half_width = 0.0;  // the support plus the rounding margin
+  const ForwardRow* rows = nullptr;
+  std::size_t row_count = 0;
+};
+
+constexpr std::size_t kPairSumPadding = 8;
+
+enum class PairSumIsa { scalar, avx2, avx512 };
+
+bool pair_sum_isa_available(PairSumIsa isa);
+// The fastest available (measured, bench/core/README.md).
+PairSumIsa best_pair_sum_isa();
+void pair_sums(PairSumIsa isa, int dim, const PairSumInput& in);
+
+}  // namespace pcdd::detail

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""fix porosity/kernel keeps a calibrated lambda across write_restart / read_restart.
+
+  check_porosity_restart.py EXE INPUTS WORKDIR
+
+1. "first": a random slab (800 particles, 1.5 mm x 4 mm, walls) at random in-plane velocities;
+   lambda calibrated at step 0; 400 steps; write_restart; epsilon_i dumped at step 400 (the
+   continuing run's values).
+2. "restart": read_restart, the same settings and fix ID, run 0: lambda must be restored
+   bitwise (not recalibrated) and every epsilon_i at step 400 must equal the continuing run's
+   bitwise; the clamp total f_ID[3] is carried over too.
+3. "control": the same restart with another fix ID, which starts without restart state and
+   calibrates on the step-400 configuration: its lambda must differ from the restored one
+   (otherwise the check above could not tell restoring from recalibrating).
+4. "mismatch": the same restart and fix ID with another h: LIGGGHTS must stop with an ERROR
+   naming keyword 'h' (a lambda belongs to the kernel it was calibrated with)."""
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import liggghts_run as lr
+
+MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
+D = 54e-6
+H = 2.5 * D
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+    rows = {}
+    for l in lines[start:]:
+        if l.startswith("ITEM:"):
+            break
+        w = l.split()
+        rows[int(w[0])] = w[1:]  # strings: compared bitwise through %.17g
+    return rows
+
+
+def lambda_and_clamps(workdir, fixid):
+    """f_ID[1] (lambda) and f_ID[3] (clamps in total) at the last thermo row (LIGGGHTS prints
+    the columns without the f_ prefix)."""
+    header, rows = lr.thermo_table(os.path.join(workdir, "log.liggghts"))
+    return rows[-1][header.index(f"{fixid}[1]")], rows[-1][header.index(f"{fixid}[3]")]
+
+
+def main():
+    exe, inputs, workdir = sys.argv[1:4]
+    os.makedirs(workdir, exist_ok=True)
+    data = os.path.join(workdir, "bed.data")
+    subprocess.run([sys.executable, MAKE_PARTICLES, "randomslab", data, "800", "1.5e-3", "4.0e-3",
+                    repr(D), "7"], check=True)
+    settings = os.path.join(inputs, "in.porosity_restart_settings")
+    restart_file = os.path.join(workdir, "state.restart")
+    first = os.path.join(workdir, "first")
+    lr.run(exe, os.path.join(inputs, "in.porosity_restart_first"), first,
+           variables=dict(data=data, steps=400, dowrite=1, writefile=restart_file, dumpfile="eps.dump",
+                          fixid="eps", h=H, settings=settings))
+    runs = {}
+    for name, fixid in (("restart", "eps"), ("control", "e2")):
+        wd = os.path.join(workdir, name)
+        _, out = lr.run(exe, os.path.join(inputs, "in.porosity_restart_second"), wd,
+                        variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
+                                       dumpfile="eps.dump", fixid=fixid, h=H, settings=settings))
+        runs[name] = (wd, fixid, out)
+
+    lam_first, clamps_first = lambda_and_clamps(first, "eps")
+    ref = read_dump(os.path.join(first, "eps.dump"))
+    wd, fixid, out = runs["restart"]
+    lam_restart, clamps_restart = lambda_and_clamps(wd, fixid)
+    got = read_dump(os.path.join(wd, "eps.dump"))
+    wd_c, fixid_c, _ = runs["control"]
+    lam_control, _ = lambda_and_clamps(wd_c, fixid_c)
+
+    print(f"lambda calibrated at step 0: {lam_first!r}; after read_restart (same fix ID): "
+          f"{lam_restart!r}; recalibrated at the restart step (new fix ID): {lam_control!r} "
+          f"(relative difference {abs(lam_control - lam_first) / lam_first:.2e})")
+    if "restored from the restart file" not in out:
+        lr.fail("the restarted run did not report restoring lambda")
+    if lam_restart != lam_first:
+        lr.fail("lambda after read_restart differs from the calibrated one")
+    if clamps_restart != clamps_first:
+        lr.fail(f"clamp total not carried over: {clamps_first} before, {clamps_restart} after")
+    if lam_control == lam_first:
+        lr.fail("recalibrating at the restart step gives the same lambda: the test cannot tell "
+                "restoring from recalibrating (the particles did not move enough)")
+    if sorted(ref) != sorted(got) or len(ref) != 800:
+        lr.fail("the two runs dumped different particle sets")
+    moved = sum(1 for i in ref if ref[i][:3] != got[i][:3])
+    differ = [i for i in ref if ref[i][3] != got[i][3]]
+    print(f"{len(ref)} particles at step 400: positions differ for {moved}, epsilon_i differs "
+          f"(bitwise) for {len(differ)}")
+    if moved:
+        lr.fail("positions after read_restart differ from the continuing run's")
+    if differ:
+        i = differ[0]
+        lr.fail(f"epsilon_i of particle {i}: {ref[i][3]} continuing, {got[i][3]} after restart")
+
+    rc, out = lr.run(exe, os.path.join(inputs, "in.porosity_restart_second"),
+                     os.path.join(workdir, "mismatch"), check=False,
+                     variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
+                                    dumpfile="eps.dump", fixid="eps", h=0.9 * H, settings=settings))
+    errors = [l for l in out.splitlines() if l.startswith("ERROR")]
+    print(f"restart with h = {0.9 * H!r} instead of {H!r}: exit status {rc}; "
+          + (errors[0] if errors else "no ERROR line"))
+    if rc == 0 or not errors or "keyword 'h'" not in errors[0]:
+        lr.fail("a restart with another h was not refused with an ERROR naming keyword 'h'")
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
