@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""ctest driver of tutorials/fluidizedBed --short: copies the case into WORK, runs its Allrun
---short with the given executables (pcddFoam + pcdd-liggghts over TCP, one inlet velocity above
-minimum fluidisation) and passes its exit status on; Allrun --short ends with analyse.py's
-2 % check of the bed pressure drop against the model-A momentum balance of the run's own
-porosity fields (tutorials/fluidizedBed/README.md says why not against the weight per area).
+"""ctest driver of a fluidised-bed tutorial's Allrun --short (tutorials/fluidizedBed or
+tutorials/fluidizedBed3D): copies the case into WORK, runs its Allrun --short with the given
+executables (pcddFoam + pcdd-liggghts over TCP, one inlet velocity above minimum fluidisation)
+and passes its exit status on. Allrun --short ends with the case's analyse.py check: in 3D the
+bed pressure drop against the bed's buoyant weight per area (2 %); in the quasi-2D bed against
+the model-A momentum balance of the run's own porosity fields (2 %; its README says why not
+against the weight per area).
 usage: fluidized_bed_check.py CASE WORK PCDDFOAM PCDD_LIGGGHTS WEN_YU"""
 import os
 import shutil
@@ -17,7 +19,7 @@ def main():
     if len(sys.argv) != 6:
         sys.exit(__doc__)
     case, work, foam, lmp, wen_yu = sys.argv[1:]
-    dst = os.path.join(work, "fluidizedBed")
+    dst = os.path.join(work, os.path.basename(os.path.normpath(case)))
     shutil.rmtree(dst, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
     shutil.copytree(case, dst, ignore=shutil.ignore_patterns("runs", "log.*", "*.png", "sweep.dat"))

@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Post-processing of tutorials/fluidizedBed3D (README.md has the conventions).
+usage: analyse.py [--short] --wen-yu EXE RUN_DIR...
+For every run: the time-averaged bed pressure drop over the second half of the run
+    dp_bed = rho_g (p_probe - p_outlet) - rho_g g (H - y_probe)
+(p kinematic with its hydrostatic part; nine probes in the particle-free row below the bed, the
+outlet at p = 0) against the buoyant bed weight per area
+    W/A = N m_p g (1 - rho_g/rho_p) / (width x depth),
+and with the column's momentum balance, which also counts the distributor's mean contact force
+F_dist on the particles (fix wall/gran store_force, averaged over every DEM step) and the
+particles' mean momentum change over the window:
+    dp_bed = W/A - F_dist/A + N m_p dv_y/dt / A.
+--short: one run; exit 1 unless |dp_bed / (W/A) - 1| <= 2 % and |dp_bed / balance - 1| <= 2 %.
+Sweep: writes sweep.dat (+ sweep.png); the fixed-bed line through 0 of the runs below Wen-Yu's
+U_mf, the measured U_mf where it meets the fluidised plateau, Wen-Yu's U_mf (pcdd::core via EXE);
+exit 1 unless every run above 1.5 x the measured U_mf meets the momentum balance within 2 %, and
+those whose bed is steady and off the distributor in the window (|F_dist/A| + |momentum change|
+<= 1 % of W/A) also meet dp_bed = W/A within 2 %; the others are reported as not steady."""
+import math
+import os
+import subprocess
+import sys
+
+N, D, RHO_P = 1500, 54e-6, 930.0
+RHO_G, MU, G = 1.28, 1.7e-5, 9.81
+WIDTH, DEPTH, HEIGHT = 5e-4, 5e-4, 3e-3
+Y_PROBE, Y_DIST = 2.5e-4, 5e-4
+AREA = WIDTH * DEPTH
+V_P = math.pi * D ** 3 / 6
+WEIGHT_PER_AREA = N * RHO_P * V_P * G * (1 - RHO_G / RHO_P) / AREA
+TOL = 0.02
+
+
+def read_probes(run):
+    rows = []
+    with open(os.path.join(run, "postProcessing/pBelowBed/0/p")) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                v = [float(x) for x in line.split()]
+                rows.append((v[0], sum(v[1:]) / len(v[1:])))
+    return rows
+
+
+def read_thermo(run):
+    """Thermo rows of log.liggghts as dicts (columns of in.bed's thermo_style)."""
+    rows, names = [], None
+    with open(os.path.join(run, "log.liggghts")) as f:
+        for line in f:
+            w = line.split()
+            if w[:2] == ["Step", "Time"]:
+                names = w
+            elif names and w and w[0] == "Loop":
+                names = None
+            elif names and len(w) == len(names):
+                try:
+                    rows.append(dict(zip(names, map(float, w))))
+                except ValueError:
+                    pass
+    return rows
+
+
+def analyse_run(run):
+    probes = read_probes(run)
+    t_end = probes[-1][0]
+    t0 = 0.5 * t_end
+    dps = [RHO_G * p - RHO_G * G * (HEIGHT - Y_PROBE) for t, p in probes if t >= t0]
+    mean = sum(dps) / len(dps)
+    std = math.sqrt(sum((x - mean) ** 2 for x in dps) / len(dps))
+    th = [r for r in read_thermo(run) if r["Time"] >= t0]
+    y_top = sum(r["ymax"] for r in th) / len(th) + D / 2
+    vy = sum(r["vymean"] for r in th) / len(th)
+    gap = min(r["ymin"] for r in th) - D / 2 - Y_DIST  # < 0: some particles touch the distributor
+    # Mean momentum change of the particles over the window, per area [Pa].
+    inertia = N * RHO_P * V_P * (th[-1]["vymean"] - th[0]["vymean"]) / (
+        (th[-1]["Time"] - th[0]["Time"]) * AREA)
+    eps_bed = 1 - N * V_P / (AREA * (y_top - Y_DIST))
+    # Thermo rows after t0 each hold the distributor force averaged over the 400 steps before.
+    dist = sum(r["fdavg"] for r in th[1:]) / max(1, len(th) - 1) / AREA
+    balance = WEIGHT_PER_AREA - dist + inertia
+    return dict(mean=mean, std=std, t0=t0, t_end=t_end, y_top=y_top, eps_bed=eps_bed, vy=vy,
+                gap=gap, inertia=inertia, dist=dist, balance=balance)
+
+
+def run_velocity(run):
+    with open(os.path.join(run, "0/U")) as f:
+        for line in f:
+            if line.strip().startswith("inlet"):
+                return float(line.split("(")[1].split()[1])
+    raise SystemExit(f"analyse.py: no inlet velocity in {run}/0/U")
+
+
+def ergun_dp(u, eps, height):
+    return height * (150 * MU * u * (1 - eps) ** 2 / (eps ** 3 * D ** 2)
+                     + 1.75 * RHO_G * u * u * (1 - eps) / (eps ** 3 * D))
+
+
+def report(run, r):
+    dev = r["mean"] / WEIGHT_PER_AREA - 1
+    print(f"{run}: U = {r['u']*1e3:.3f} mm/s, dp_bed = {r['mean']:.4f} +- {r['std']:.4f} Pa "
+          f"(t {r['t0']:.3f}..{r['t_end']:.3f} s) = {r['mean']/WEIGHT_PER_AREA:.4f} W/A "
+          f"({dev*100:+.2f} %); distributor carries {r['dist']:.4f} Pa, particles' momentum "
+          f"change {r['inertia']:+.4f} Pa: balance {r['balance']:.4f} Pa "
+          f"(dp_bed / balance - 1 = {(r['mean']/r['balance']-1)*100:+.2f} %); bed top "
+          f"{r['y_top']*1e3:.3f} mm, eps(height) {r['eps_bed']:.3f}, mean v_y {r['vy']*1e3:.3f} "
+          f"mm/s, lowest gap to the distributor {r['gap']*1e6:.2f} um; Ergun at eps(height) "
+          f"{r['ergun']:.3f} Pa")
+    return dev
+
+
+def main():
+    args = sys.argv[1:]
+    short = "--short" in args
+    args = [a for a in args if a != "--short"]
+    if len(args) < 3 or args[0] != "--wen-yu":
+        sys.exit(__doc__)
+    wen_yu = float(subprocess.run([args[1], str(D), str(RHO_P), str(RHO_G), str(MU)], check=True,
+                                  capture_output=True, text=True, timeout=30).stdout)
+    print(f"bed weight / area (buoyant, A = {WIDTH*1e3} mm x {DEPTH*1e3} mm): "
+          f"{WEIGHT_PER_AREA:.4f} Pa (without buoyancy {WEIGHT_PER_AREA/(1-RHO_G/RHO_P):.4f} Pa)")
+    print(f"Wen-Yu U_mf (pcdd::wen_yu_minimum_fluidisation_velocity): {wen_yu*1e3:.4f} mm/s")
+    res = []
+    for run in args[2:]:
+        r = analyse_run(run)
+        r["u"] = run_velocity(run)
+        r["ergun"] = ergun_dp(r["u"], r["eps_bed"], r["y_top"] - Y_DIST)
+        r["dev"] = report(run, r)
+        res.append(r)
+    if short:
+        r = res[0]
+        dev_balance = r["mean"] / r["balance"] - 1
+        ok_w = abs(r["dev"]) <= TOL
+        ok_b = abs(dev_balance) <= TOL
+        print(f"check: dp_bed / (W/A) - 1 = {r['dev']*100:+.2f} % (tolerance {TOL*100:.0f} %): "
+              f"{'PASS' if ok_w else 'FAIL'}")
+        print(f"check: dp_bed / (momentum balance) - 1 = {dev_balance*100:+.2f} % (tolerance "
+              f"{TOL*100:.0f} %): {'PASS' if ok_b else 'FAIL'}")
+        return 0 if ok_w and ok_b else 1
+    res.sort(key=lambda r: r["u"])
+    with open("sweep.dat", "w") as f:
+        f.write("# U[m/s] dp_bed[Pa] std[Pa] dp/(W/A) distributor[Pa] momentum_change[Pa] "
+                "balance[Pa] bed_top[m] eps_height ergun_fixed[Pa]\n")
+        for r in res:
+            f.write(f"{r['u']:.6g} {r['mean']:.6g} {r['std']:.4g} {r['mean']/WEIGHT_PER_AREA:.5f} "
+                    f"{r['dist']:.4g} {r['inertia']:.4g} {r['balance']:.6g} {r['y_top']:.6g} "
+                    f"{r['eps_bed']:.4f} {r['ergun']:.6g}\n")
+    below = [r for r in res if r["u"] < wen_yu]
+    if not below:
+        print("analyse.py: no run below Wen-Yu's U_mf: no fixed-bed line")
+        return 1
+    k = sum(r["u"] * r["mean"] for r in below) / sum(r["u"] ** 2 for r in below)
+    umf_line = WEIGHT_PER_AREA / k
+    above = [r for r in res if r["u"] > 1.5 * umf_line]
+    if not above:
+        print("analyse.py: no run above 1.5 U_mf")
+        return 1
+    failed = False
+    for r in above:
+        dev_balance = r["mean"] / r["balance"] - 1
+        steady = abs(r["dist"]) + abs(r["inertia"]) <= 0.01 * WEIGHT_PER_AREA
+        ok = abs(dev_balance) <= TOL and (abs(r["dev"]) <= TOL or not steady)
+        failed |= not ok
+        print(f"check U = {r['u']*1e3:.3f} mm/s: dp_bed / (momentum balance) - 1 = "
+              f"{dev_balance*100:+.2f} %, dp_bed / (W/A) - 1 = {r['dev']*100:+.2f} % "
+              f"({'steady bed off the distributor: must be' if steady else 'NOT steady or partly on the distributor: not required to be'}"
+              f" within {TOL*100:.0f} %): {'PASS' if ok else 'FAIL'}")
+    plateau = sum(r["mean"] for r in above) / len(above)
+    umf = plateau / k
+    print(f"fixed-bed line dp = {k:.1f} Pa/(m/s) U (fit through 0 of U < U_mf(Wen-Yu)), plateau "
+          f"{plateau:.4f} Pa: measured U_mf = {umf*1e3:.4f} mm/s, Wen-Yu {wen_yu*1e3:.4f} mm/s "
+          f"(ratio {umf/wen_yu:.3f})")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        us = [r["u"] * 1e3 for r in res]
+        plt.errorbar(us, [r["mean"] for r in res], yerr=[r["std"] for r in res], fmt="o",
+                     label="pcddFoam + pcdd-liggghts (3D)")
+        plt.axhline(WEIGHT_PER_AREA, color="k", lw=0.8, label="buoyant weight / area")
+        plt.axvline(wen_yu * 1e3, color="g", ls="--", lw=0.8, label="Wen-Yu $U_{mf}$")
+        plt.axvline(umf * 1e3, color="r", ls=":", lw=0.8, label="measured $U_{mf}$")
+        plt.plot(us, [r["ergun"] for r in res], "+", label="Ergun at eps(bed height)")
+        plt.ylim(0, 1.5 * WEIGHT_PER_AREA)
+        plt.xscale("log")
+        plt.xlabel("inlet velocity U [mm/s]")
+        plt.ylabel("bed pressure drop [Pa]")
+        plt.legend(fontsize=8)
+        plt.savefig("sweep.png", dpi=120)
+    except ImportError:
+        print("analyse.py: no matplotlib, sweep.png not written")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
