@@ -1,7 +1,7 @@
 // pcdd-riser-stats: the porosity outputs of the micro riser (DESIGN §1.5) from particle dumps.
 //
 //   pcdd-riser-stats --width W --height H --nx 10 --ny 160 --dt 2.5e-7 [--t-start T]
-//                    [--dense 0.85] [--out DIR] [--vtk] dump.* ...
+//                    [--dense 0.85] [--bottom-height 10e-3] [--out DIR] [--vtk] dump.* ...
 //
 // For each frame the cell porosity comes from the exact disc ∩ cell areas (slab one d_p
 // thick, 3D-equivalent porosity as DESIGN §1.3), and it writes into DIR:
@@ -12,6 +12,9 @@
 //   wall_centre.dat           t, ε in strips at r/R = −0.95, −0.05, +0.05, +0.95 (width 0.1 R)
 //   clusters.dat              t, number of dense regions (ε < threshold, 4-connected)
 //   porosity_<step>.vtk       (--vtk) the cell field, for ParaView
+//   bottom_velocity.dat       x, y, vx, vy of the particles below --bottom-height (default the
+//                             lowest 10 mm) in the LAST frame read (dumps with vx and vy only;
+//                             tools/plot_riser_stats.py draws them next to the gas velocity)
 // Time averages use frames with t >= --t-start.
 #include <algorithm>
 #include <cmath>
@@ -34,6 +37,7 @@ struct Options {
   std::size_t nx = 10, ny = 160;
   double dt = 0.0, t_start = 0.0, dense = 0.85;
   double radial_height = 15.125e-3;
+  double bottom_height = 10e-3;
   std::string out = ".";
   bool vtk = false;
   std::vector<std::string> dumps;
@@ -43,7 +47,7 @@ struct Options {
   std::fprintf(stderr,
                "pcdd-riser-stats: %s\nusage: pcdd-riser-stats --dt DT [--width W] [--height H] "
                "[--x0 X] [--y0 Y] [--nx NX] [--ny NY] [--t-start T] [--dense EPS] "
-               "[--radial-height Y] [--out DIR] [--vtk] DUMP...\n",
+               "[--radial-height Y] [--bottom-height Y] [--out DIR] [--vtk] DUMP...\n",
                why.c_str());
   std::exit(2);
 }
@@ -73,6 +77,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--t-start") o.t_start = number("--t-start", value());
     else if (a == "--dense") o.dense = number("--dense", value());
     else if (a == "--radial-height") o.radial_height = number("--radial-height", value());
+    else if (a == "--bottom-height") o.bottom_height = number("--bottom-height", value());
     else if (a == "--out") o.out = value();
     else if (a == "--vtk") o.vtk = true;
     else if (a.rfind("--", 0) == 0) usage("unknown option '" + a + "'");
@@ -81,6 +86,7 @@ Options parse(int argc, char** argv) {
   if (!(o.dt > 0.0)) usage("--dt (the DEM time step, to turn dump steps into times) must be > 0");
   if (o.dumps.empty()) usage("no dump files given");
   if (!(o.dense > 0.0 && o.dense < 1.0)) usage("--dense must lie in (0, 1)");
+  if (!(o.bottom_height > o.y0)) usage("--bottom-height must lie above the riser's bottom (--y0)");
   return o;
 }
 
@@ -89,6 +95,25 @@ double strip_porosity(const pcdd::SlabGrid& row_grid, const std::vector<double>&
                       const std::vector<double>& y, const std::vector<double>& r) {
   const auto solid = row_grid.solid_area(x, y, r);
   return row_grid.porosity_3d(solid)[0];
+}
+
+// The particles below `height` in one frame: x y vx vy per line (the velocity field of the
+// riser's bottom zone, DESIGN 1.5).
+void write_bottom_velocity(const std::string& path, const pcdd::apps::DumpFrame& fr,
+                           const std::string& source, double t, double height) {
+  const auto& x = fr.column("x", source);
+  const auto& y = fr.column("y", source);
+  const auto& vx = fr.column("vx", source);
+  const auto& vy = fr.column("vy", source);
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f.precision(15);
+  std::size_t n = 0;
+  for (double yi : y) n += yi < height ? 1 : 0;
+  f << "# particles with y < " << height << " m at t = " << t << " s (timestep " << fr.timestep
+    << ", " << source << "): " << n << " of " << y.size() << "\n# x[m] y[m] vx[m/s] vy[m/s]\n";
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (y[i] < height) f << x[i] << ' ' << y[i] << ' ' << vx[i] << ' ' << vy[i] << '\n';
 }
 
 void write_vtk(const std::string& path, const pcdd::SlabGrid& g, const std::vector<double>& eps) {
@@ -128,6 +153,8 @@ int main(int argc, char** argv) try {
 
   std::vector<double> axial_sum(o.ny, 0.0), radial_sum(o.nx, 0.0);
   std::size_t averaged = 0, frames = 0;
+  pcdd::apps::DumpFrame last;  // the last frame read, for the bottom-zone velocities
+  std::string last_source;
   for (const std::string& path : o.dumps) {
     std::ifstream in(path);
     if (!in) throw std::runtime_error("cannot read dump '" + path + "'");
@@ -162,6 +189,8 @@ int main(int argc, char** argv) try {
         for (std::size_t i = 0; i < o.nx; ++i) radial_sum[i] += eps[grid.index(i, radial_row)];
       }
       if (o.vtk) write_vtk(o.out + "/porosity_" + std::to_string(fr.timestep) + ".vtk", grid, eps);
+      last = fr;
+      last_source = path;
     }
   }
   if (averaged == 0)
@@ -183,6 +212,11 @@ int main(int argc, char** argv) try {
   radial << "# r/R eps_time_averaged at y = " << grid.y_centre(radial_row) * 1e3 << " mm\n";
   for (std::size_t i = 0; i < o.nx; ++i)
     radial << (grid.x_centre(i) - xc) / half << ' ' << radial_sum[i] / averaged << '\n';
+  if (last.has("vx") && last.has("vy"))
+    write_bottom_velocity(o.out + "/bottom_velocity.dat", last, last_source,
+                          last.timestep * o.dt, o.bottom_height);
+  else
+    std::printf("pcdd-riser-stats: the dumps have no vx and vy columns: no bottom_velocity.dat\n");
   std::printf("pcdd-riser-stats: %zu frames read, %zu averaged, outputs in %s\n", frames, averaged,
               o.out.c_str());
   return 0;

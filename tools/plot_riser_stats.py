@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
 """Plots of pcdd-riser-stats outputs (PNG): the time-averaged axial porosity profile, the
 cross-sectional porosity at the bottom and the top vs time, and the dense-cluster count; with
-an outlet flux file of fix riser/feed also the outlet solid mass flux vs time.
+an outlet flux file of fix riser/feed also the outlet solid mass flux vs time; with --gas the
+velocities of the bottom zone (bottom_velocity.png): the particles of the last dump frame
+(STATS_DIR/bottom_velocity.dat of pcdd-riser-stats) next to the gas velocity of an OpenFOAM time
+directory, and their means in STATS_DIR/bottom_velocity_means.dat.
 
-    plot_riser_stats.py STATS_DIR [TITLE] [OUTLET_FLUX_FILE]
+    plot_riser_stats.py STATS_DIR [TITLE] [OUTLET_FLUX_FILE] [--gas TIME_DIR]
 
-Needs the distribution's matplotlib (python3-matplotlib); run it with /usr/bin/python3.
+TIME_DIR holds the gas velocity U and the cell centres C (`postProcess -func writeCellCentres`),
+both in OpenFOAM's ascii format. Needs the distribution's matplotlib (python3-matplotlib); run
+it with /usr/bin/python3.
 """
 import os
+import re
 import sys
 
 import matplotlib
@@ -26,10 +32,18 @@ def table(path):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit("usage: plot_riser_stats.py STATS_DIR [TITLE] [OUTLET_FLUX_FILE]")
-    d = sys.argv[1]
-    title = sys.argv[2] if len(sys.argv) > 2 else "micro riser"
+    args = sys.argv[1:]
+    gas_dir = None
+    if "--gas" in args:
+        k = args.index("--gas")
+        if k + 1 >= len(args):
+            sys.exit("plot_riser_stats.py: --gas needs an OpenFOAM time directory")
+        gas_dir = args[k + 1]
+        del args[k:k + 2]
+    if not args or len(args) > 3 or any(a.startswith("--") for a in args):
+        sys.exit("usage: plot_riser_stats.py STATS_DIR [TITLE] [OUTLET_FLUX_FILE] [--gas TIME_DIR]")
+    d = args[0]
+    title = args[1] if len(args) > 1 else "micro riser"
 
     y, eps = table(os.path.join(d, "axial_profile.dat"))
     yr, er = table(os.path.join(d, "axial_profile_reference.dat"))
@@ -57,8 +71,10 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(d, "porosity_vs_time.png"), dpi=120)
     print(f"wrote {d}/axial_profile.png and {d}/porosity_vs_time.png")
-    if len(sys.argv) > 3:
-        plot_outlet_flux(sys.argv[3], d, title)
+    if len(args) > 2:
+        plot_outlet_flux(args[2], d, title)
+    if gas_dir is not None:
+        plot_bottom_velocity(d, gas_dir, title)
 
 
 def plot_outlet_flux(path, d, title, bins=50):
@@ -105,6 +121,127 @@ def plot_outlet_flux(path, d, title, bins=50):
     fig.tight_layout()
     fig.savefig(os.path.join(d, "outlet_flux.png"), dpi=120)
     print(f"wrote {d}/outlet_flux.png")
+
+
+def foam_vector_field(path):
+    """internalField of an OpenFOAM volVectorField file in ascii format, as a list of (x, y, z):
+    `uniform (a b c)` (returned as one vector with count None), `nonuniform List<vector> N (...)`
+    or the compact `N{(a b c)}` of a list whose values are all equal."""
+    try:
+        text = open(path).read()
+    except OSError as e:
+        sys.exit(f"plot_riser_stats.py: cannot read the gas field {path}: {e.strerror}")
+    fmt = re.search(r"\bformat\s+(\w+)\s*;", text)
+    if fmt and fmt.group(1) != "ascii":
+        sys.exit(f"plot_riser_stats.py: {path} is in '{fmt.group(1)}' format; only ascii fields are "
+                 "read (writeFormat ascii in system/controlDict)")
+    m = re.search(r"\binternalField\s+", text)
+    if not m:
+        sys.exit(f"plot_riser_stats.py: {path} has no internalField")
+    rest = text[m.end():]
+    num = r"[-+0-9.eEinfa]+"
+    vec = rf"\(\s*({num})\s+({num})\s+({num})\s*\)"
+    u = re.match(rf"uniform\s*{vec}\s*;", rest)
+    if u:
+        return [tuple(float(v) for v in u.groups())], None
+    nu = re.match(r"nonuniform\s+List<vector>\s*(\d+)\s*([({])", rest)
+    if not nu:
+        sys.exit(f"plot_riser_stats.py: {path}: internalField is neither 'uniform (x y z)' nor "
+                 "'nonuniform List<vector> N (...)'")
+    n = int(nu.group(1))
+    body = rest[nu.end():]
+    if nu.group(2) == "{":
+        one = re.match(rf"\s*{vec}\s*}}", body)
+        if not one:
+            sys.exit(f"plot_riser_stats.py: {path}: malformed compact list N{{(x y z)}}")
+        return [tuple(float(v) for v in one.groups())] * n, n
+    values = []
+    for v in re.finditer(rf"\s*{vec}", body):
+        if v.start() != (values[-1][1] if values else 0):
+            break  # the list's closing parenthesis
+        values.append((tuple(float(x) for x in v.groups()), v.end()))
+        if len(values) == n:
+            break
+    if len(values) != n:
+        sys.exit(f"plot_riser_stats.py: {path}: internalField announces {n} vectors, {len(values)} read")
+    return [v for v, _ in values], n
+
+
+def plot_bottom_velocity(d, gas_dir, title):
+    """Particles of the last frame below the bottom-zone height (pcdd-riser-stats'
+    bottom_velocity.dat) and the gas in the cells whose centres lie below it: arrows coloured by
+    the vertical velocity on one colour scale, and the means written to bottom_velocity_means.dat
+    (particle means over particles, gas means over cells: the mesh is uniform)."""
+    path = os.path.join(d, "bottom_velocity.dat")
+    try:
+        head = open(path).readline()
+    except OSError:
+        sys.exit(f"plot_riser_stats.py: no {path} (pcdd-riser-stats writes it from dumps with vx and vy)")
+    hm = re.match(r"# particles with y < (\S+) m at t = (\S+) s", head)
+    if not hm:
+        sys.exit(f"plot_riser_stats.py: {path}: unexpected first line '{head.strip()}'")
+    height, t = float(hm.group(1)), float(hm.group(2))
+    cols = table(path)
+    px, py, pvx, pvy = cols if cols else ([], [], [], [])
+    centres, nc = foam_vector_field(os.path.join(gas_dir, "C"))
+    if nc is None:
+        sys.exit(f"plot_riser_stats.py: {gas_dir}/C is uniform: not a field of cell centres")
+    u, nu = foam_vector_field(os.path.join(gas_dir, "U"))
+    if nu is None:
+        u = u * nc
+    elif nu != nc:
+        sys.exit(f"plot_riser_stats.py: {gas_dir}: U has {nu} cells, C has {nc}")
+    gas = [(c[0], c[1], v[0], v[1]) for c, v in zip(centres, u) if c[1] < height]
+    if not gas:
+        sys.exit(f"plot_riser_stats.py: {gas_dir}: no cell centre below {height} m")
+    gx, gy, gux, guy = zip(*gas)
+    mean = lambda v: sum(v) / len(v) if v else float("nan")  # noqa: E731
+    means = dict(t=t, height=height, particles=len(px), particle_vx=mean(pvx), particle_vy=mean(pvy),
+                 gas_cells=len(gas), gas_ux=mean(gux), gas_uy=mean(guy))
+    with open(os.path.join(d, "bottom_velocity_means.dat"), "w") as f:
+        f.write(f"# bottom zone y < {height} m: particles of the last dump (t = {t} s), gas cells of "
+                f"{gas_dir}\n")
+        for k, v in means.items():
+            f.write(f"{k} {v!r}\n")
+
+    mm = 1e3
+    vmin = min(list(pvy) + list(guy))
+    vmax = max(list(pvy) + list(guy))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7, 6), sharex=True, sharey=True)
+    arrows = dict(angles="xy", scale_units="xy", scale=2.0, color="k")  # 1 mm of arrow = 2 m/s
+    if px:
+        sc = a1.scatter([mm * v for v in px], [mm * v for v in py], c=pvy, s=3, cmap="viridis",
+                        vmin=vmin, vmax=vmax)
+        step = max(1, len(px) // 250)  # at most ~250 arrows: more hide the particles
+        a1.quiver([mm * v for v in px[::step]], [mm * v for v in py[::step]], pvx[::step],
+                  pvy[::step], width=0.004, **arrows)
+    # the gas: coloured by the vertical velocity at the cell centres
+    sc = a2.tripcolor([mm * v for v in gx], [mm * v for v in gy], guy, cmap="viridis",
+                      vmin=vmin, vmax=vmax, shading="gouraud")
+    # arrows in every k-th cell row only, about 1 mm apart: at 2 m/s they are 1 mm long
+    rows = sorted(set(gy))
+    k = max(1, round(1e-3 / (rows[1] - rows[0]))) if len(rows) > 1 else 1
+    keep = {y for j, y in enumerate(rows) if j % k == 0}
+    sel = [i for i, y in enumerate(gy) if y in keep]
+    a2.quiver([mm * gx[i] for i in sel], [mm * gy[i] for i in sel], [gux[i] for i in sel],
+              [guy[i] for i in sel], width=0.006, **arrows)
+    a1.set_title(f"particles ({len(px)}), t = {mm * t:.3g} ms\nmean v = ({means['particle_vx']:.3g}, "
+                 f"{means['particle_vy']:.3g}) m/s", fontsize=8)
+    a2.set_title(f"gas U ({len(gas)} cells), {os.path.basename(os.path.normpath(gas_dir))}\nmean U = "
+                 f"({means['gas_ux']:.3g}, {means['gas_uy']:.3g}) m/s", fontsize=8)
+    for a in (a1, a2):
+        a.set_xlabel("x [mm]")
+        a.set_aspect("equal")
+        a.set_ylim(0, mm * height)
+    a1.set_ylabel("height [mm]")
+    cb = fig.colorbar(sc, ax=[a1, a2], shrink=0.8)
+    cb.set_label("vertical velocity [m/s]   (arrows: 1 mm = 2 m/s)")
+    fig.suptitle(f"{title}: lowest {mm * height:g} mm", fontsize=9)
+    fig.savefig(os.path.join(d, "bottom_velocity.png"), dpi=120)
+    print(f"bottom zone y < {mm * height:g} mm at t = {t:g} s: {len(px)} particles, mean particle velocity "
+          f"({means['particle_vx']:.6g}, {means['particle_vy']:.6g}) m/s; {len(gas)} gas cells, mean gas "
+          f"velocity ({means['gas_ux']:.6g}, {means['gas_uy']:.6g}) m/s")
+    print(f"wrote {d}/bottom_velocity.png and {d}/bottom_velocity_means.dat")
 
 
 if __name__ == "__main__":

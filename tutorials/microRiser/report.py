@@ -103,6 +103,21 @@ def main():
     p("## Clusters (connected dense regions, ε < 0.85)\n")
     p(f"First frame {clusters[0][1]:.0f}, last frame {clusters[-1][1]:.0f}, mean "
       f"{sum(c[1] for c in clusters) / len(clusters):.1f} (`report/clusters.dat`).\n")
+    means_file = f"{stats}/bottom_velocity_means.dat"
+    try:
+        bv = {k: float(v) for k, v in (l.split() for l in open(means_file) if not l.startswith("#"))}
+    except OSError:
+        bv = None
+    if bv:
+        p(f"## Velocities in the lowest {bv['height'] * 1e3:g} mm (t = {bv['t'] * 1e3:g} ms)\n")
+        p("| | count | mean horizontal [m/s] | mean vertical [m/s] |\n|---|---|---|---|")
+        p(f"| particles (last dump) | {bv['particles']:.0f} | {bv['particle_vx']:.4g} | {bv['particle_vy']:.4g} |")
+        p(f"| gas U (last gas write, cell mean) | {bv['gas_cells']:.0f} | {bv['gas_ux']:.4g} | {bv['gas_uy']:.4g} |\n")
+        p(f"Slip (gas − particles, vertical) {bv['gas_uy'] - bv['particle_vy']:.3g} m/s. Plot "
+          "`report/bottom_velocity.png` (particles coloured by vertical velocity, gas cells, arrows); "
+          "particle data `report/bottom_velocity.dat`.\n")
+    else:
+        p(f"(No {means_file}: the bottom-zone velocity plot was not made.)\n")
     p("## Single-particle and bed correlations (pcdd-demo, core)\n")
     p(f"* terminal velocity (Schiller–Naumann) u_t = {u_t:.4g} m/s: the gas at 1.7 m/s is "
       f"{1.7 / u_t:.0f} u_t, so single particles are carried up; only clusters can fall back.")
