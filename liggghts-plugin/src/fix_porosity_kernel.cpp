@@ -127,31 +127,47 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
 
   peratom_flag = 1;
   size_peratom_cols = 0;
-  peratom_freq = nevery;
+  // f_ID is defined at every step: the values of the last evaluation step (see setmask). A
+  // dump or variable at another step gets those; fix coupling/pcdd reads them in post_force.
+  peratom_freq = 1;
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;  // lambda and the clamp counts are defined at every step
   extvector = 0;
   create_attribute = 1;
-  restart_global = 1;  // λ survives write_restart / read_restart (write_restart, restart)
+  restart_global = 1;   // λ, counters, last evaluation step (write_restart, restart)
+  restart_peratom = 1;  // ε_i per atom (pack_restart, unpack_restart)
 
   grow_arrays(atom->nmax);
-  atom->add_callback(0);
+  atom->add_callback(0);  // grow / copy / exchange
+  atom->add_callback(1);  // per-atom restart
   for (int i = 0; i < atom->nlocal; ++i) porosity_[i] = 1.0;
+  // LIGGGHTS' Modify::setup calls set_arrays for every atom at the first setup of a fix with
+  // create_attribute that was "just created" — after setup_pre_force, where this fix evaluates,
+  // so it would reset the fresh values to 1. Every atom already has 1 from above, and atoms
+  // created later get set_arrays from the fix that creates them.
+  just_created = 0;
 }
 
 FixPorosityKernel::~FixPorosityKernel() {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(porosity_);
 }
 
-int FixPorosityKernel::setmask() { return END_OF_STEP; }
+// pre_force, not end_of_step: on an evaluation step the values are ready before post_force,
+// where fix coupling/pcdd sends the particle state of a coupling step (no one-step lag), and
+// the positions are already those of the step (initial_integrate and ghost update are done).
+int FixPorosityKernel::setmask() { return PRE_FORCE; }
 
 namespace {
 // Layout of the global restart record (doubles). Bump kRestartFormat when it changes.
-constexpr double kRestartFormat = 1.0;
+// Format 1 (λ only, no per-atom record) ends after kEvaluations and is still read.
+constexpr double kRestartFormat = 2.0;
 enum RestartField {
   kFormat, kLambdaKnown, kLambda, kH, kDim, kNormal, kThickness, kClampedTotal, kEvaluations,
+  kFormat1Size,
+  kValuesCurrent = kFormat1Size, kLastEvalStep, kClampedLast,
   kRestartSize
 };
 }  // namespace
@@ -167,6 +183,9 @@ void FixPorosityKernel::write_restart(FILE* fp) {
   list[kThickness] = options_.slab_thickness;
   list[kClampedTotal] = static_cast<double>(clamped_total_);
   list[kEvaluations] = static_cast<double>(evaluations_);
+  list[kValuesCurrent] = values_current_ ? 1.0 : 0.0;
+  list[kLastEvalStep] = static_cast<double>(last_eval_step_);  // exact below 2^53 steps
+  list[kClampedLast] = static_cast<double>(clamped_last_);
   if (comm->me == 0) {
     const int size = static_cast<int>(sizeof(list));
     std::fwrite(&size, sizeof(int), 1, fp);
@@ -178,11 +197,13 @@ void FixPorosityKernel::write_restart(FILE* fp) {
 // the state of a fix with this ID and style.
 void FixPorosityKernel::restart(char* buf) {
   double list[kRestartSize];
-  std::memcpy(list, buf, sizeof(list));
-  if (list[kFormat] != kRestartFormat)
+  std::memcpy(list, buf, sizeof(double));
+  const bool format1 = list[kFormat] == 1.0;
+  if (list[kFormat] != kRestartFormat && !format1)
     fatal(error, "fix porosity/kernel: the restart file's state of fix " + std::string(id) +
-                     " has format " + fmt(list[kFormat]) + ", this build reads format " +
+                     " has format " + fmt(list[kFormat]) + ", this build reads formats 1 and " +
                      fmt(kRestartFormat));
+  std::memcpy(list, buf, sizeof(double) * (format1 ? kFormat1Size : kRestartSize));
   // λ belongs to the kernel it was calibrated with: refuse to carry it over to another one.
   auto mismatch = [&](const char* keyword, double stored, double now) {
     fatal(error, std::string("fix porosity/kernel: keyword '") + keyword + "' is " + fmt(now) +
@@ -200,6 +221,12 @@ void FixPorosityKernel::restart(char* buf) {
   }
   clamped_total_ = static_cast<long>(list[kClampedTotal]);
   evaluations_ = static_cast<long>(list[kEvaluations]);
+  if (!format1) {
+    // The per-atom ε_i follow (unpack_restart, called by LIGGGHTS right after this).
+    values_current_ = list[kValuesCurrent] != 0.0;
+    last_eval_step_ = static_cast<long>(list[kLastEvalStep]);
+    clamped_last_ = static_cast<long>(list[kClampedLast]);
+  }
   std::string line;
   if (list[kLambdaKnown] == 0.0) {
     line = "fix porosity/kernel: the restart file holds no lambda for fix " + std::string(id) +
@@ -269,12 +296,21 @@ void FixPorosityKernel::check_ghost_cutoff() const {
   }
 }
 
-void FixPorosityKernel::setup(int) {
+// Before the forces of a run's setup (and so before every fix's setup, where fix
+// coupling/pcdd opens its first coupling step). Evaluates on an evaluation step — as the
+// uninterrupted run's pre_force did at this step: after read_restart in serial the atoms are in
+// the file's order, which is that run's order, so the values are bitwise its values — and when
+// there are no values yet (first run; a restart file without per-atom values). Otherwise the
+// values of the last evaluation step (restored from the restart file, or kept from the previous
+// run) stay, as in a run that had not stopped.
+void FixPorosityKernel::setup_pre_force(int) {
   check_ghost_cutoff();
-  evaluate();  // ε_i at the start of the run (and λ from the initial configuration)
+  if (update->ntimestep % nevery == 0 || !values_current_) evaluate();
 }
 
-void FixPorosityKernel::end_of_step() { evaluate(); }
+void FixPorosityKernel::pre_force(int) {
+  if (update->ntimestep % nevery == 0) evaluate();
+}
 
 double FixPorosityKernel::filling_ratio_from_box() const {
   double solid = 0.0;
@@ -318,7 +354,10 @@ void FixPorosityKernel::evaluate() {
     double local[2] = {0.0, static_cast<double>(n_eval)}, global[2];
     for (double s : sums_) local[0] += s;
     MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
-    if (global[1] == 0.0) return;  // no particles yet (e.g. before insertion): try again later
+    if (global[1] == 0.0) {  // no particles yet (e.g. before insertion): try again later
+      values_current_ = true;  // all 1, as set_arrays leaves them
+      return;
+    }
     const double fill = fill_ > 0.0 ? fill_ : filling_ratio_from_box();
     try {
       lambda_ = pcdd::calibrate_lambda(global[0], static_cast<std::size_t>(global[1]), fill);
@@ -340,9 +379,19 @@ void FixPorosityKernel::evaluate() {
   for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result_.porosity[k];
   long local_clamped = static_cast<long>(result_.clamped), clamped = 0;
   MPI_Allreduce(&local_clamped, &clamped, 1, MPI_LONG, MPI_SUM, world);
+  values_current_ = true;
+  // A second evaluation at the same step (the setup of a run that starts where the previous
+  // run, or the run that wrote the restart file, ended on an evaluation step) replaces the
+  // first in the counts, so they are those of a run that had not stopped.
+  const long step = static_cast<long>(update->ntimestep);
+  if (step == last_eval_step_) {
+    clamped_total_ -= clamped_last_;
+  } else {
+    ++evaluations_;
+    last_eval_step_ = step;
+  }
   clamped_last_ = clamped;
   clamped_total_ += clamped;
-  ++evaluations_;
   if (clamped > 0 && !warned_clamp_ && comm->me == 0) {
     warned_clamp_ = true;
     error->warning(FLERR, ("fix porosity/kernel: " + std::to_string(clamped) +
@@ -388,6 +437,25 @@ int FixPorosityKernel::unpack_exchange(int nlocal, double* buf) {
   porosity_[nlocal] = buf[0];
   return 1;
 }
+
+// Per-atom restart record: {length 2, ε_i} (LIGGGHTS' convention: the first value is the length
+// of the fix's record, so the records of several fixes can be skipped in atom->extra).
+int FixPorosityKernel::pack_restart(int i, double* buf) {
+  buf[0] = 2.0;
+  buf[1] = porosity_[i];
+  return 2;
+}
+
+void FixPorosityKernel::unpack_restart(int nlocal, int nth) {
+  const double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  porosity_[nlocal] = extra[m + 1];
+}
+
+int FixPorosityKernel::size_restart(int) { return 2; }
+
+int FixPorosityKernel::maxsize_restart() { return 2; }
 
 double FixPorosityKernel::memory_usage() {
   return sizeof(double) * (atom->nmax + xyz_.capacity() + diameters_.capacity() + sums_.capacity());

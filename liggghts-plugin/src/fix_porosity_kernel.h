@@ -7,9 +7,15 @@
 // KernelPorosityEstimator from the positions of the local particles and their ghosts.
 // Per-atom vector f_ID (dump custom, other fixes); global vector f_ID[1] = λ,
 // f_ID[2] = clamps at the last evaluation, f_ID[3] = clamps in total.
-// Global restart state: a calibrated λ (and the clamp totals) written by write_restart and
-// restored when a fix of the same ID is defined after read_restart, so a restarted run is not
-// recalibrated on the configuration it restarts from.
+// When: ε_i is evaluated with the current positions in pre_force of every step whose number is
+// a multiple of `every` (update->ntimestep % every == 0: the same steps after a restart), so a
+// fix that reads f_ID in post_force of that step (fix coupling/pcdd) gets this step's values;
+// between evaluation steps f_ID holds the last evaluation's values. setup_pre_force evaluates
+// too when the step of a run's setup is an evaluation step, or when no values exist yet.
+// Restart: the global state (λ, clamp counts, the step of the last evaluation) and per atom
+// ε_i are written by write_restart and restored when a fix of the same ID and style is defined
+// after read_restart: a resumed run is neither recalibrated nor re-evaluated off the steps the
+// uninterrupted run evaluates at, so it has bitwise the uninterrupted run's ε_i (serial).
 // Doc: liggghts-plugin/doc/fix_porosity_kernel.txt
 #include <memory>
 #include <vector>
@@ -26,13 +32,17 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
 
   int setmask() override;
   void init() override;
-  void setup(int vflag) override;
-  void end_of_step() override;
+  void setup_pre_force(int vflag) override;
+  void pre_force(int vflag) override;
   void post_run() override;
   double compute_vector(int i) override;
   double extend_cut_ghost() override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
+  int pack_restart(int i, double* buf) override;
+  void unpack_restart(int nlocal, int nth) override;
+  int size_restart(int i) override;
+  int maxsize_restart() override;
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
@@ -62,6 +72,11 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   long clamped_last_ = 0;
   long clamped_total_ = 0;
   long evaluations_ = 0;
+  // The per-atom values are those of the last evaluation step (or 1 for atoms created since),
+  // as in an uninterrupted run: false only before the first evaluation and after a restart
+  // whose file holds no per-atom values of this fix.
+  bool values_current_ = false;
+  long last_eval_step_ = -1;  // update->ntimestep of the last evaluation, -1: none
   bool warned_clamp_ = false;
 
   std::vector<double> xyz_, diameters_, sums_;

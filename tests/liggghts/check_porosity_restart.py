@@ -13,7 +13,13 @@
    calibrates on the step-400 configuration: its lambda must differ from the restored one
    (otherwise the check above could not tell restoring from recalibrating).
 4. "mismatch": the same restart and fix ID with another h: LIGGGHTS must stop with an ERROR
-   naming keyword 'h' (a lambda belongs to the kernel it was calibrated with)."""
+   naming keyword 'h' (a lambda belongs to the kernel it was calibrated with).
+5. "off-step": the first run continued to step 404 (not a multiple of every = 8) and written
+   there; its ε_i at 404 are the step-400 evaluation's. read_restart + run 0 at step 404 must
+   give those bitwise (per-atom restart, no evaluation off the evaluation steps), although the
+   particles moved since step 400: a fix with another ID and the same λ, which evaluates at
+   404 (no restart state), must give other values for some particles, or the check could not
+   tell keeping from re-evaluating."""
 import os
 import subprocess
 import sys
@@ -108,7 +114,56 @@ def main():
           + (errors[0] if errors else "no ERROR line"))
     if rc == 0 or not errors or "keyword 'h'" not in errors[0]:
         lr.fail("a restart with another h was not refused with an ERROR naming keyword 'h'")
+    check_off_step(exe, inputs, workdir, data, settings, ref)
     print("PASS")
+
+
+def check_off_step(exe, inputs, workdir, data, settings, ref400):
+    """Restart at step 404 (between evaluation steps): the restored per-atom values stay."""
+    restart_file = os.path.join(workdir, "state404.restart")
+    first = os.path.join(workdir, "first404")
+    lr.run(exe, os.path.join(inputs, "in.porosity_restart_first"), first,
+           variables=dict(data=data, steps=404, dowrite=1, writefile=restart_file,
+                          dumpfile="eps.dump", dumpevery=4, fixid="eps", h=H, settings=settings))
+    resumed = os.path.join(workdir, "restart404")
+    lr.run(exe, os.path.join(inputs, "in.porosity_restart_second"), resumed,
+           variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
+                          dumpfile="eps.dump", dumpevery=4, fixid="eps", h=H, settings=settings))
+    lam, _ = lambda_and_clamps(first, "eps")
+    fresh_dir = os.path.join(workdir, "fresh404")
+    lr.run(exe, os.path.join(inputs, "in.porosity_restart_second"), fresh_dir,
+           variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
+                          dumpfile="eps.dump", dumpevery=4, fixid="e2", h=H,
+                          settings=settings, **{"lambda": repr(lam)}))
+    cont = read_dump(os.path.join(first, "eps.dump"))
+    got = read_dump(os.path.join(resumed, "eps.dump"))
+    fresh = read_dump(os.path.join(fresh_dir, "eps.dump"))
+    rel = max(abs(float(fresh[i][3]) - float(cont[i][3])) / float(cont[i][3]) for i in cont)
+    print(f"step 404: a fresh evaluation (fix e2, lambda {lam!r}) differs from the step-400 "
+          f"values by up to {rel:.2e} relative")
+    if rel < 1e-6:
+        lr.fail("a fresh evaluation at step 404 equals the step-400 values: the check cannot "
+                "tell keeping from re-evaluating")
+    if sorted(cont) != sorted(got) or sorted(cont) != sorted(ref400):
+        lr.fail("the step-404 runs dumped different particle sets")
+    moved = sum(1 for i in cont if cont[i][:3] != ref400[i][:3])
+    stale = sum(1 for i in cont if cont[i][3] != ref400[i][3])
+    differ = [i for i in cont if got[i] != cont[i]]
+    _, clamps_cont = lambda_and_clamps(first, "eps")
+    _, clamps_got = lambda_and_clamps(resumed, "eps")
+    print(f"step 404: {moved} of {len(cont)} particles moved since step 400; the continuing run's "
+          f"epsilon_i differ from step 400's for {stale}; after read_restart at 404, "
+          f"{len(differ)} particles differ (position or epsilon_i, bitwise); clamp total "
+          f"{clamps_cont} vs {clamps_got}")
+    if moved < len(cont) // 2:
+        lr.fail("too few particles moved between steps 400 and 404 to tell a re-evaluation")
+    if stale:
+        lr.fail("the continuing run's epsilon_i at step 404 are not those of step 400")
+    if differ:
+        i = differ[0]
+        lr.fail(f"particle {i} at step 404: {cont[i]} continuing, {got[i]} after read_restart")
+    if clamps_got != clamps_cont:
+        lr.fail("clamp total after read_restart at step 404 differs")
 
 
 if __name__ == "__main__":

@@ -21,17 +21,18 @@ foreach(variant cell_elastic kernel_elastic cell_damped kernel_damped)
     LABELS restart TIMEOUT 300)
 endforeach()
 # Not bitwise yet (doc/restart.md, "Known differences"); enable each when its cause is fixed:
-#  * kernel: fix porosity/kernel evaluates eps_i at end_of_step, after the coupling exchange of
-#    the step, so the exchange at a coupling step sends the eps_i of the previous evaluation;
-#    the setup of a resumed run evaluates again (eps_i at t1): the first ParticleState after the
-#    resume differs (first gas step after t1: drag sums differ at 5e-5 relative).
-#  * damped: LIGGGHTS' setup computes the contact forces with the full-step velocity v(t1), the
-#    uninterrupted run computed them at that step with the half-step velocity (velocity Verlet);
-#    with contact damping these differ, so F_o of fix coupling/pcdd's first right half step
-#    differs (second gas step after t1: drag sums differ in the last digits). Needs fix
-#    coupling/pcdd to keep F_o of the last step (per-atom restart) and use it at setup.
-set_tests_properties(restart.socket_kernel_elastic restart.socket_cell_damped
-  restart.socket_kernel_damped PROPERTIES DISABLED TRUE)
+#  * damped (cell_damped, kernel_damped): LIGGGHTS' setup computes the contact forces with the
+#    full-step velocity v(t1), the uninterrupted run computed them at that step with the
+#    half-step velocity (velocity Verlet); with contact damping these differ, so F_o of fix
+#    coupling/pcdd's first right half step differs (second gas step after t1: drag sums differ
+#    in the last digits; stock LIGGGHTS alone: `run 8` + `run 8` != `run 16` with damping).
+#    Needs fix coupling/pcdd to keep F_o of the last step (per-atom restart) and use it at setup.
+#    kernel_damped has no other difference: its first gas step after t1 (the ParticleState with
+#    the kernel eps_i) is bitwise equal, the records differ from the second, as cell_damped's.
+# (kernel_elastic is enabled: fix porosity/kernel evaluates eps_i in pre_force of the step, so
+# the state sent at a coupling step has that step's eps_i, and keeps eps_i in restart files.)
+set_tests_properties(restart.socket_cell_damped restart.socket_kernel_damped
+  PROPERTIES DISABLED TRUE)
 # Bad input of a resume: a time marked resumable (dragDeficit) without alpha stops pcddFoam with
 # an error naming the missing file, before it listens for the DEM side.
 add_test(NAME restart.missing_alpha
