@@ -2,8 +2,11 @@
 
 // How a particle moves from the outlet to the feed band under MPI
 // ---------------------------------------------------------------
-// The fix acts in pre_exchange of every N-th step (it forces a reneighbouring there, as
-// LAMMPS' fix deposit/evaporate do), before atoms migrate: each rank deletes its own
+// The fix checks every N-th step. In post_integrate (positions of the step known, before
+// LIGGGHTS decides on reneighbouring) all ranks agree whether any particle is above the outlet
+// or any waits to be fed; only then is a reneighbouring forced at that step (as LAMMPS' fix
+// deposit/evaporate do; a forced rebuild every N steps costs more than the rest of the fix),
+// and the work is done in its pre_exchange, before atoms migrate: each rank deletes its own
 // particles above the outlet (atom_vec copy of the last atom into the hole, nlocal−−, which
 // also moves every fix's per-atom data), and the removed particles' records are gathered on
 // every rank and appended to the waiting queue sorted by tag. The queue is therefore the
@@ -131,7 +134,8 @@ FixRiserFeed::FixRiserFeed(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
   global_freq = 1;
   extvector = 0;
   force_reneighbor = 1;
-  next_reneighbor = (update->ntimestep / nevery) * nevery + nevery;
+  check_step_ = (update->ntimestep / nevery) * nevery + nevery;
+  next_reneighbor = -1;  // set in post_integrate of a check step that has work
 
   // The file is written from the first run's setup on (after a restart may have said how
   // many of its lines to keep); here only whether it can be written ("a" truncates nothing).
@@ -147,7 +151,7 @@ FixRiserFeed::~FixRiserFeed() {
   if (file_) std::fclose(file_);
 }
 
-int FixRiserFeed::setmask() { return PRE_EXCHANGE; }
+int FixRiserFeed::setmask() { return POST_INTEGRATE | PRE_EXCHANGE; }
 
 void FixRiserFeed::init() {
   if (domain->triclinic) fatal(error, std::string(kStyle) + ": needs an orthogonal box");
@@ -305,9 +309,25 @@ void FixRiserFeed::feed_waiting() {
   fed_ += static_cast<long>(placed);
 }
 
+void FixRiserFeed::post_integrate() {
+  if (update->ntimestep < check_step_) return;
+  check_step_ = (update->ntimestep / nevery) * nevery + nevery;
+  int work = queue_.empty() ? 0 : 1;
+  double** x = atom->x;
+  for (int i = 0; i < atom->nlocal && !work; ++i)
+    if ((atom->mask[i] & groupbit) && x[i][1] > y_out_) work = 1;
+  int any = 0;
+  MPI_Allreduce(&work, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any) {
+    next_reneighbor = update->ntimestep;  // Neighbor::decide() then rebuilds: pre_exchange
+  } else {
+    write_flux(0, 0.0);  // the check's line: nothing left, nothing waiting
+  }
+}
+
 void FixRiserFeed::pre_exchange() {
   if (update->ntimestep != next_reneighbor) return;
-  next_reneighbor += nevery;
+  next_reneighbor = -1;
 
   std::vector<Waiting> removed_here;
   remove_outflow(removed_here);

@@ -33,6 +33,7 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   int setmask() override;
   void init() override;
   void setup(int vflag) override;
+  void post_integrate() override;
   void pre_exchange() override;
   double compute_vector(int i) override;
   void write_restart(FILE* fp) override;
@@ -67,6 +68,9 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   long initial_ = -1;
   double last_time_ = 0.0;
   long lines_written_ = 0;  // data lines in the flux file (kept on a restart)
+  // The next check step (a multiple of N); a reneighbouring is forced there only if some
+  // particle has left or some wait to be fed (decided in post_integrate, collectively).
+  LAMMPS_NS::bigint check_step_ = 0;
   bool restored_ = false;   // state read from a restart file
   // The run's clock, update->atime, atimestep and dt at the start of the run, carried over a
   // restart (LIGGGHTS 3.8's read_restart starts its clock at 0 again).
