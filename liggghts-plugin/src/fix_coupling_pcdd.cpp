@@ -20,11 +20,20 @@
 // their force would be overwritten).
 // The state at the end of every step is therefore exactly (x_j, v_j), both fully determined
 // by the previous state: the setup of a run computes the right half from v_j exactly as the
-// uninterrupted run did at step j (same forces, same gas data), so a run split into two runs,
-// or stopped with write_restart and resumed with read_restart at a coupling-step boundary, is
-// bitwise the uninterrupted one. The setup of a run only gives the first half kick of its
+// uninterrupted run did at step j (same gas data; the same forces only if the contact forces
+// do not depend on velocity, see "Resume" below), so a run stopped with write_restart and resumed
+// with read_restart at a coupling-step boundary is bitwise the uninterrupted one. The setup of a run only gives the first half kick of its
 // step 1 (it does the right half only), the last step of a run only its final_integrate (left
 // half only): every impulse the fix credits is one the particles really receive.
+// Resume (restart files): LIGGGHTS' setup computes forces and torques at (x_j, v_j, omega_j),
+// the uninterrupted run computed those of step j at the half-step velocities; they differ for
+// velocity-dependent contacts (damping). So the last step of every run stores F_o (post_force)
+// and atom->torque with the state they belong to (end_of_step); the restart file holds them,
+// and the setup of the first run after read_restart that starts at that step puts them back for
+// the particles whose x, v, omega are unchanged (use_stored_forces), before its right half. The
+// right half then gives the uninterrupted f_R and drag impulse, and nve/sphere's first half kick
+// of omega the uninterrupted torque (the one computed at step j, which nothing recomputes
+// before step j+1's initial_integrate). Doc: "Forces and torques of the first half kick".
 // A coupling step ends at t_j: the impulse of the left half goes to the closing coupling step,
 // the state at t_j (x_j, v_j) is sent, and the right half uses the new gas data.
 // The drag impulse of every half step, m Δv − F_o Δt/2, is summed per particle and sent to
@@ -205,9 +214,11 @@ FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
   extvector = 0;
   create_attribute = 1;  // particles created later get set_arrays(): no gas data yet
   restart_global = 1;    // coupling-step count and total impulse (write_restart / restart)
+  restart_peratom = 1;   // forces and torque of the last step (pack_restart / unpack_restart)
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
+  atom->add_callback(1);
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
 }
 
@@ -235,6 +246,7 @@ FixCouplingPcdd::~FixCouplingPcdd() {
     }
   }
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(data_);
 }
 
@@ -334,14 +346,75 @@ void FixCouplingPcdd::setup(int /*vflag*/) {
     check_dem_step();
   }
   run_wall_start_ = last_progress_wall_ = MPI_Wtime();
-  // A run of 0 steps applies no force: there is no half kick to give.
+  // A run of 0 steps applies no force: there is no half kick to give (restored forces are
+  // kept for the next run).
   if (update->laststep == update->firststep) return;
+  use_stored_forces();
   drag_step(false, true);
 }
 
+void FixCouplingPcdd::use_stored_forces() {
+  if (restored_step_ < 0) return;
+  const long step = restored_step_;
+  restored_step_ = -1;  // for this run only: later runs start from their own setup's forces
+  const bool same_step = update->ntimestep == step;
+  const int nlocal = atom->nlocal;
+  const int* mask = atom->mask;
+  double** x = atom->x;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega_flag ? atom->omega : nullptr;
+  double** torque = atom->torque_flag ? atom->torque : nullptr;
+  long counts[2] = {0, 0};  // [0] particles of the group, [1] of them with the stored forces
+  for (int i = 0; i < nlocal; ++i) {
+    double* row = data_[i];
+    const bool stored = row[kStored] == kFromFile;
+    row[kStored] = kNone;
+    if (!(mask[i] & groupbit)) continue;
+    ++counts[0];
+    if (!stored || !same_step) continue;
+    // The stored values belong to the state the file holds: a particle moved or given another
+    // velocity since (set, velocity, displace_atoms...) keeps the forces of the setup.
+    bool unchanged = true;
+    for (int k = 0; k < 3; ++k)
+      unchanged = unchanged && x[i][k] == row[kXx + k] && v[i][k] == row[kVx + k] &&
+                  (!omega || omega[i][k] == row[kWx + k]);
+    if (!unchanged) continue;
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] = row[kOx + k];
+      if (torque) torque[i][k] = row[kTx + k];
+    }
+    ++counts[1];
+  }
+  long all[2] = {0, 0};
+  MPI_Allreduce(counts, all, 2, MPI_LONG, MPI_SUM, world);
+  if (!same_step) {
+    info("fix coupling/pcdd: the restart file holds the forces of step " + std::to_string(step) +
+         ", this run starts at step " + std::to_string(update->ntimestep) +
+         ": the first half kick uses the forces computed at the setup");
+    return;
+  }
+  info("fix coupling/pcdd: the first half kick of step " + std::to_string(update->ntimestep + 1) +
+       " uses the forces and torques stored in the restart file for " + std::to_string(all[1]) +
+       " of " + std::to_string(all[0]) + " particles" +
+       (all[1] == all[0] ? std::string()
+                         : " (the others were created, moved or given another velocity since: "
+                           "forces computed at the setup)"));
+}
+
 void FixCouplingPcdd::post_force(int /*vflag*/) {
+  const bool last = update->ntimestep == update->laststep;
+  if (last) {
+    // F_o of the last step of the run, for a restart file written after it (see "Resume").
+    const int nlocal = atom->nlocal;
+    const int* mask = atom->mask;
+    double** f = atom->f;
+    for (int i = 0; i < nlocal; ++i)
+      if (mask[i] & groupbit)
+        for (int k = 0; k < 3; ++k) data_[i][kOx + k] = f[i][k];
+  }
   // The last step of a run only gets the final_integrate half kick of its force.
-  drag_step(true, update->ntimestep != update->laststep);
+  drag_step(true, !last);
 }
 
 void FixCouplingPcdd::end_of_step() {
@@ -357,6 +430,24 @@ void FixCouplingPcdd::end_of_step() {
       for (int k = 0; k < 3; ++k) f[i][k] = row[kFx + k];
     row[kPending] = kNothing;
   }
+  if (update->ntimestep != update->laststep) return;
+  // The last step of the run: the torque nve/sphere's next initial_integrate would use (it is
+  // not recomputed before then) and the state (x_j, v_j, omega_j) the stored forces belong to.
+  const int* mask = atom->mask;
+  double** x = atom->x;
+  double** omega = atom->omega_flag ? atom->omega : nullptr;
+  double** torque = atom->torque_flag ? atom->torque : nullptr;
+  for (int i = 0; i < nlocal; ++i) {
+    double* row = data_[i];
+    row[kStored] = (mask[i] & groupbit) ? kThisRun : kNone;
+    if (row[kStored] == kNone) continue;
+    for (int k = 0; k < 3; ++k) {
+      row[kTx + k] = torque ? torque[i][k] : 0.0;
+      row[kXx + k] = x[i][k];
+      row[kWx + k] = omega ? omega[i][k] : 0.0;
+    }
+  }
+  stored_step_ = update->ntimestep;
 }
 
 double FixCouplingPcdd::particle_mass(int i) const { return atom->rmass[i]; }
@@ -545,8 +636,11 @@ double FixCouplingPcdd::compute_vector(int i) {
 // per-atom data of an open coupling step are not written: a coupled restart is meaningful only
 // at a coupling-step boundary, where there are none (the CFD side restarts at its own step).
 namespace {
-constexpr double kRestartLayout = 1.0;  // version of the list below
-constexpr int kRestartValues = 7;
+// Version of the list below. Layout 1 (no stored step, no per-atom forces) is still read.
+constexpr double kRestartLayout = 2.0;
+constexpr int kRestartValues = 8;
+// Per-atom record: {length, stored (0/1), F_o[3], torque[3], x[3], v[3], omega[3]}.
+constexpr int kPeratomValues = 17;
 }  // namespace
 
 void FixCouplingPcdd::write_restart(FILE* fp) {
@@ -560,10 +654,12 @@ void FixCouplingPcdd::write_restart(FILE* fp) {
                            "from it starts a new coupling step there and is not the uninterrupted "
                            "run; write restart files after a whole number of coupling steps").c_str());
   if (comm->me != 0) return;
+  // The stored per-atom forces are those of the current step only if it ended a run here.
+  const double stored = stored_step_ == update->ntimestep ? static_cast<double>(stored_step_) : -1.0;
   const double list[kRestartValues] = {kRestartLayout, static_cast<double>(coupling_steps_),
                                        impulse[0], impulse[1], impulse[2],
                                        have_interval_ ? 1.0 : 0.0,
-                                       static_cast<double>(halves_done_)};
+                                       static_cast<double>(halves_done_), stored};
   const int size = kRestartValues * static_cast<int>(sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), kRestartValues, fp);
@@ -571,10 +667,11 @@ void FixCouplingPcdd::write_restart(FILE* fp) {
 
 void FixCouplingPcdd::restart(char* buf) {
   const double* list = reinterpret_cast<const double*>(buf);
-  if (list[0] != kRestartLayout)
+  if (list[0] != kRestartLayout && list[0] != 1.0)
     fatal(error, std::string(kStyle) + ": the restart file holds the state of another version "
                                        "of this fix (layout " + std::to_string(list[0]) +
-                     ", expected " + std::to_string(kRestartLayout) + ")");
+                     ", expected 1 or " + std::to_string(kRestartLayout) + ")");
+  restored_step_ = list[0] == kRestartLayout ? static_cast<long>(list[7]) : -1;
   coupling_steps_ = static_cast<long>(list[1]);
   // The totals so far belong to rank 0's share (f_cpl sums the shares of all ranks).
   for (int k = 0; k < 3; ++k) total_impulse_[k] = comm->me == 0 ? list[2 + k] : 0.0;
@@ -583,6 +680,43 @@ void FixCouplingPcdd::restart(char* buf) {
                            "coupling step: this run starts a new coupling step at its first "
                            "step, so it is not the continuation of the uninterrupted run").c_str());
 }
+
+int FixCouplingPcdd::pack_restart(int i, double* buf) {
+  const double* row = data_[i];
+  buf[0] = kPeratomValues;
+  buf[1] = row[kStored] == kThisRun && stored_step_ == update->ntimestep ? 1.0 : 0.0;
+  for (int k = 0; k < 3; ++k) {
+    buf[2 + k] = row[kOx + k];
+    buf[5 + k] = row[kTx + k];
+    buf[8 + k] = row[kXx + k];
+    buf[11 + k] = row[kVx + k];
+    buf[14 + k] = row[kWx + k];
+  }
+  return kPeratomValues;
+}
+
+void FixCouplingPcdd::unpack_restart(int nlocal, int nth) {
+  const double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  if (static_cast<int>(extra[m]) != kPeratomValues)
+    fatal(error, std::string(kStyle) + ": the restart file holds per-atom records of " +
+                     std::to_string(static_cast<int>(extra[m])) + " values for this fix, expected " +
+                     std::to_string(kPeratomValues) + " (another version of the fix)");
+  double* row = data_[nlocal];
+  row[kStored] = extra[m + 1] == 1.0 ? kFromFile : kNone;
+  for (int k = 0; k < 3; ++k) {
+    row[kOx + k] = extra[m + 2 + k];
+    row[kTx + k] = extra[m + 5 + k];
+    row[kXx + k] = extra[m + 8 + k];
+    row[kVx + k] = extra[m + 11 + k];
+    row[kWx + k] = extra[m + 14 + k];
+  }
+}
+
+int FixCouplingPcdd::size_restart(int /*i*/) { return kPeratomValues; }
+
+int FixCouplingPcdd::maxsize_restart() { return kPeratomValues; }
 
 void FixCouplingPcdd::grow_arrays(int nmax) { memory->grow(data_, nmax, kColumns, "coupling/pcdd:data"); }
 

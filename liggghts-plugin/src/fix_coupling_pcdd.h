@@ -13,7 +13,9 @@
 //     particle data gathered to it and the replies scattered back;
 //   transport inprocess: the object the solver that created this LIGGGHTS instance attached
 //     (pcdd::liggghts::attach_in_process_cfd); each rank passes its own particles, no gather.
-// The velocity state is exact and restart-invariant (the scheme at the top of the .cpp).
+// The velocity state is exact and restart-invariant (the scheme at the top of the .cpp); restart
+// files also get, per particle, the forces and torque of the last step of the run that wrote
+// them, which the first run after read_restart uses ("Resume" in the .cpp).
 // Global vector: [1..3] total drag impulse applied to the particles [N s], [4] coupling
 // steps exchanged (both kept in restart files). At start-up it checks the DEM step against the
 // contact time and the vdW time scale at H0, and the coupling interval against the particle
@@ -45,6 +47,12 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   double compute_vector(int i) override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
+  // Per-atom restart record: the forces and torque of the last step of the run that wrote the
+  // file, and the state they belong to (see "Resume" at the top of the .cpp).
+  int pack_restart(int i, double* buf) override;
+  void unpack_restart(int nlocal, int nth) override;
+  int size_restart(int i) override;
+  int maxsize_restart() override;
 
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
@@ -62,14 +70,22 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // accumulated over it and the rank that passed the particle's state to the CFD side (they
   // travel with the atoms between ranks); and, from post_force to end_of_step of one step, the
   // analytic velocity at the step's time (kV*) and the force for the next step's first half
-  // kick (kF*), kPending = what end_of_step sets.
+  // kick (kF*), kPending = what end_of_step sets. At the last step of a run: the forces F_o of
+  // its post_force (kO*), and at its end_of_step the torque (kT*), position (kX*) and angular
+  // velocity (kW*), kStored = 1 (with kV* = v_j: the state the forces belong to); these go to
+  // restart files, and kStored = 2 marks values read from one.
   enum Column {
     kBeta, kUx, kUy, kUz, kGx, kGy, kGz, kIx, kIy, kIz, kHasData, kSourceRank,
-    kVx, kVy, kVz, kFx, kFy, kFz, kPending, kColumns
+    kVx, kVy, kVz, kFx, kFy, kFz, kPending,
+    kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kWx, kWy, kWz, kStored, kColumns
   };
+  enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
   enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
 
   void handshake();
+  // Setup of a run resumed from a restart file at the step it was written: the stored F_o and
+  // torque replace the ones LIGGGHTS' setup computed, for the particles whose state is unchanged.
+  void use_stored_forces();
   void drag_step(bool left_half, bool right_half);
   void half_step(const std::vector<double>& force, std::vector<double>& velocity);
   void exchange_state(const std::vector<double>& velocity);
@@ -117,6 +133,8 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   bool have_interval_ = false;  // gas data of an open coupling step are in data_
   int halves_done_ = 0;         // DEM half steps done in the open coupling step (2 per step)
   long coupling_steps_ = 0;
+  long stored_step_ = -1;    // step of the kStored values of this process (-1: none)
+  long restored_step_ = -1;  // step of the values read from a restart file (-1: none or used)
   double total_impulse_[3] = {0.0, 0.0, 0.0};  // this rank's share, all steps so far
 
   double** data_ = nullptr;

@@ -113,3 +113,10 @@ set_tests_properties(liggghts_coupling.in_process.mpi liggghts_coupling.in_proce
 set(_restart ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py)
 pcdd_coupling_test(restart_socket ${_restart} socket ${_pcdd} ${_peer} ${_inputs} ${_work}/restart_socket)
 pcdd_coupling_test(restart_inprocess ${_restart} inprocess ${_gas} ${_inputs} ${_work}/restart_inprocess)
+# Damped variant (restitution 0.9, contacts active at the restart step): needs the forces and
+# torques the fix stores in the restart file; a particle changed after read_restart keeps the
+# setup's.
+pcdd_coupling_test(restart_socket_damped ${_restart} socket ${_pcdd} ${_peer} ${_inputs}
+  ${_work}/restart_socket_damped damped)
+pcdd_coupling_test(restart_inprocess_damped ${_restart} inprocess ${_gas} ${_inputs}
+  ${_work}/restart_inprocess_damped damped)

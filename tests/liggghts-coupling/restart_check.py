@@ -4,9 +4,16 @@ friction and tangential history, gravity, a uniform gas): `run 800` in one proce
 `run 400` + write_restart and, in a second process, read_restart + `run 400`. The final
 positions, velocities and angular velocities (dump, %.17g) and the fix's totals (f_cpl[1..4])
 must be bitwise equal. A restart written inside a coupling step must warn on both sides of it.
+Variant damped (last argument): lattice spacing 57 um, so that 3 damped contacts (restitution 0.9,
+tangential history) are active at step 400, where the run is split: the forces and torques of
+the first half kick of step 401 depend on the half-step velocities, which only the fix's
+per-atom restart values give (LIGGGHTS' setup recomputes them at the full-step velocity;
+without them 7 of the 64 particles end different). The resumed part does a `run 0` first (it
+must leave the stored values to the next run); and a resumed part with particle 1 given another
+velocity after read_restart must use the stored values for the other 63 only.
 
-usage: restart_check.py socket PCDD_LIGGGHTS PEER INPUTS WORKDIR
-       restart_check.py inprocess IN_PROCESS_GAS INPUTS WORKDIR"""
+usage: restart_check.py socket PCDD_LIGGGHTS PEER INPUTS WORKDIR [damped]
+       restart_check.py inprocess IN_PROCESS_GAS INPUTS WORKDIR [damped]"""
 import os
 import sys
 
@@ -15,21 +22,30 @@ from coupled_runs import (fail, finish_peer, lammps_args, run, start_peer, therm
 TRANSPORT = sys.argv[1]
 if TRANSPORT == "socket":
     LMP, PEER, INPUTS, WORK = sys.argv[2:6]
+    VARIANT = sys.argv[6:7]
 else:
     GAS, INPUTS, WORK = sys.argv[2:5]
+    VARIANT = sys.argv[5:6]
+DAMPED = VARIANT == ["damped"]
+if VARIANT and not DAMPED:
+    fail(f"unknown variant {VARIANT[0]!r} (expected: damped)")
 os.makedirs(WORK, exist_ok=True)
 SCRIPT = os.path.join(INPUTS, "in.restart_bed")
 DT, N_PER_COUPLING, N_TOTAL = 2.5e-7, 8, 800
 GAS_ARGS = ["--dt-cfd", repr(DT * N_PER_COUPLING), "--gas-velocity", "0.1", "0.3", "0"]
 
 
-def part(name, which, nsteps, restartfile):
-    """One process of the run: which = 0 whole, 1 first part, 2 second part."""
+def part(name, which, nsteps, restartfile, extra=None):
+    """One process of the run: which = 0 whole, 1 first part, 2 second part; extra: more
+    -var values."""
     for stale in (name + ".dump", name + ".log"):
         if os.path.exists(os.path.join(WORK, stale)):
             os.remove(os.path.join(WORK, stale))
     v = dict(part=which, nsteps=nsteps, nlast=N_TOTAL, restartfile=restartfile,
              dumpfile=name + ".dump")
+    if DAMPED:
+        v.update(spacing="57e-6", restitution="0.9", zerorun=1 if which == 2 else 0)
+    v.update(extra or {})
     if TRANSPORT == "socket":
         peer, ep = start_peer(PEER, WORK, name, GAS_ARGS + ["--steps", str(-(-nsteps // N_PER_COUPLING))])
         v["endpoint"] = ep
@@ -73,9 +89,25 @@ def compare(label, a, b):
 
 part("whole", 0, N_TOTAL, "unused.restart")
 part("first", 1, N_TOTAL // 2, "bed.restart")
-part("second", 2, N_TOTAL // 2, "bed.restart")
+out = part("second", 2, N_TOTAL // 2, "bed.restart")
+contacts = thermo_lines(WORK, "first")[1][-1]["ncontact"]
+restored = [l for l in out.splitlines() if "forces and torques stored in the restart file" in l]
+print(f"contacts at step {N_TOTAL // 2}: {contacts:g}; {restored[:1]}")
+if DAMPED and contacts == 0:
+    fail("no contact at the restart step: the damped test would not test the stored forces")
 if not compare("run 800 vs run 400 + write_restart | read_restart + run 400", "whole", "second"):
     fail("the restarted run is not bitwise the uninterrupted one")
+if DAMPED and not restored:
+    fail("the resumed run does not report using the stored forces and torques")
+
+if DAMPED:
+    # A particle given another velocity after read_restart keeps the forces of the setup: the
+    # other 63 use the stored ones.
+    out = part("changed", 2, N_TOTAL // 2, "bed.restart", {"changeatom": 1})
+    used = [l for l in out.splitlines() if "forces and torques stored in the restart file" in l]
+    print(f"particle 1 given another velocity: {used[:1]}")
+    if not used or " for 63 of 64 particles" not in used[0]:
+        fail("after changing one particle's velocity, 63 of 64 particles must use the stored forces")
 
 if TRANSPORT == "socket":
     # The rule: restarts at coupling-step boundaries. 404 steps = 50.5 coupling steps: warned
