@@ -1,16 +1,13 @@
 // pcdd-liggghts: stock LIGGGHTS (the distribution's libliggghts) with pcdd's styles registered.
 // Same command line as `liggghts` (-in, -var, -log, -screen, -echo, ...); runs under mpirun.
-// The body mirrors LIGGGHTS' own main.cpp, plus the one registration call and an allocator
-// setting that changes no result (pcdd/keep_freed_memory.hpp).
+// The body mirrors LIGGGHTS' own main.cpp, plus the one registration call.
 #include <mpi.h>
 
 #include "input.h"
 #include "lammps.h"
-#include "pcdd/keep_freed_memory.hpp"
 #include "pcdd_liggghts/register_styles.hpp"
 
 int main(int argc, char** argv) {
-  pcdd::keep_freed_memory();  // per-step buffers of the coupling: no page faults each step
   MPI_Init(&argc, &argv);
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   pcdd::liggghts::register_styles(lmp);

@@ -37,13 +37,9 @@ Description
 #include "pcdd/foam/liggghts_in_process.hpp"
 #include "pcdd/foam/fp_traps.hpp"
 #include "pcdd/errors.hpp"
-#include "pcdd/keep_freed_memory.hpp"
 
 int main(int argc, char *argv[])
 {
-    // Per-step particle buffers: no page faults every gas step (pcdd/keep_freed_memory.hpp).
-    pcdd::keep_freed_memory();
-
     argList::addNote
     (
         "Volume-averaged incompressible gas with PCDD particle drag"
