@@ -20,19 +20,10 @@ foreach(variant cell_elastic kernel_elastic cell_damped kernel_damped)
     ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
     LABELS restart TIMEOUT 300)
 endforeach()
-# Not bitwise yet (doc/restart.md, "Known differences"); enable each when its cause is fixed:
-#  * damped (cell_damped, kernel_damped): LIGGGHTS' setup computes the contact forces with the
-#    full-step velocity v(t1), the uninterrupted run computed them at that step with the
-#    half-step velocity (velocity Verlet); with contact damping these differ, so F_o of fix
-#    coupling/pcdd's first right half step differs (second gas step after t1: drag sums differ
-#    in the last digits; stock LIGGGHTS alone: `run 8` + `run 8` != `run 16` with damping).
-#    Needs fix coupling/pcdd to keep F_o of the last step (per-atom restart) and use it at setup.
-#    kernel_damped has no other difference: its first gas step after t1 (the ParticleState with
-#    the kernel eps_i) is bitwise equal, the records differ from the second, as cell_damped's.
-# (kernel_elastic is enabled: fix porosity/kernel evaluates eps_i in pre_force of the step, so
-# the state sent at a coupling step has that step's eps_i, and keeps eps_i in restart files.)
-set_tests_properties(restart.socket_cell_damped restart.socket_kernel_damped
-  PROPERTIES DISABLED TRUE)
+# All four are bitwise: fix porosity/kernel evaluates eps_i in pre_force of the step and keeps
+# it in restart files (kernel_*); fix coupling/pcdd keeps the forces and torques of the first
+# half kick after t1 in restart files, so LIGGGHTS' setup forces at the full-step velocity
+# (different from the run's with contact damping) are not used (damped).
 # Bad input of a resume: a time marked resumable (dragDeficit) without alpha stops pcddFoam with
 # an error naming the missing file, before it listens for the DEM side.
 add_test(NAME restart.missing_alpha
