@@ -1,4 +1,4 @@
-# Restart equality of a coupled run (issue 5): pcddFoam + pcdd-liggghts over a socket on a small
+# Restart equality of a coupled run (issue 5): pcddFoam + LIGGGHTS (socket or in-process) on a small
 # quasi-2D riser (case/, in.restart_dem: 100 single particles + 100 cohesive doublets, Hamaker
 # cohesion, tangential contact history, fix porosity/kernel, fix riser/feed with a waiting
 # queue), run 0 -> t2 uninterrupted and 0 -> t1 + resumed t1 -> t2 in new processes (DEM
@@ -8,19 +8,22 @@
 #   the riser's set-up; cell: the gas's own), contacts = damped (restitution 0.9, the riser's) or
 #   elastic (no contact damping).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(variant cell_elastic kernel_elastic cell_damped kernel_damped)
+#   inprocess_<porosity>_<contacts>: the same with LIGGGHTS inside pcddFoam (particleSource
+#   inProcess, the same DEM input with transport inprocess) for all three legs.
+foreach(variant socket_cell_elastic socket_kernel_elastic socket_cell_damped socket_kernel_damped
+                inprocess_kernel_damped inprocess_cell_elastic)
   string(REPLACE "_" ";" _args ${variant})
-  add_test(NAME restart.socket_${variant}
+  add_test(NAME restart.${variant}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py ${_args}
             ${CMAKE_CURRENT_SOURCE_DIR}/case ${CMAKE_CURRENT_SOURCE_DIR}/in.restart_dem
-            ${CMAKE_CURRENT_BINARY_DIR}/work/socket_${variant}
+            ${CMAKE_CURRENT_BINARY_DIR}/work/${variant}
             $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts>)
   # v1912 finds its etc/ through WM_PROJECT_DIR (see cmake/FindOpenFOAM.cmake).
-  set_tests_properties(restart.socket_${variant} PROPERTIES
+  set_tests_properties(restart.${variant} PROPERTIES
     ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
     LABELS restart TIMEOUT 300)
 endforeach()
-# All four are bitwise: fix porosity/kernel evaluates eps_i in pre_force of the step and keeps
+# All six are bitwise: fix porosity/kernel evaluates eps_i in pre_force of the step and keeps
 # it in restart files (kernel_*); fix coupling/pcdd keeps the forces and torques of the first
 # half kick after t1 in restart files, so LIGGGHTS' setup forces at the full-step velocity
 # (different from the run's with contact damping) are not used (damped).

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Restart equality of a coupled run (issue 5): pcddFoam + pcdd-liggghts over a socket, a small
-quasi-2D riser (tests/restart/case, in.restart_dem), run
+"""Restart equality of a coupled run (issue 5): pcddFoam coupled to LIGGGHTS over a socket
+(pcdd-liggghts in its own process) or in-process (pcddFoam runs the DEM input itself,
+particleSource inProcess), a small quasi-2D riser (tests/restart/case, in.restart_dem), run
   full:  0 -> t2 in one go, and
   split: 0 -> t1 (DEM write_restart, gas writes t1), then both resumed t1 -> t2 in new processes
          (DEM read_restart, gas startFrom latestTime).
@@ -9,7 +10,8 @@ written time (binary), the riser/feed flux file, the particle and waiting counts
 side's per-step records (drag sums, momentum exchange per step). The independent reference is the
 uninterrupted run itself. See doc/restart.md.
 
-usage: restart_check.py PORO_SOURCE CONTACTS CASE DEM_INPUT WORKDIR PCDDFOAM PCDD_LIGGGHTS
+usage: restart_check.py TRANSPORT PORO_SOURCE CONTACTS CASE DEM_INPUT WORKDIR PCDDFOAM PCDD_LIGGGHTS
+TRANSPORT: socket | inprocess (all three legs use it; PCDD_LIGGGHTS is not run for inprocess)
 PORO_SOURCE: kernel | cell (what the gas feeds PCDD: the DEM's kernel porosity or its own)
 CONTACTS: damped (restitution 0.9, the riser's) | elastic (no contact damping)
 
@@ -25,9 +27,13 @@ import subprocess
 import sys
 import time
 
-PORO, CONTACTS = sys.argv[1:3]
-CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in sys.argv[3:8])
-if PORO not in ("kernel", "cell") or CONTACTS not in ("damped", "elastic"):
+if len(sys.argv) != 9:
+    print(__doc__)
+    sys.exit(2)
+TRANSPORT, PORO, CONTACTS = sys.argv[1:4]
+CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in sys.argv[4:9])
+if (TRANSPORT not in ("socket", "inprocess") or PORO not in ("kernel", "cell")
+        or CONTACTS not in ("damped", "elastic")):
     print(__doc__)
     sys.exit(2)
 STARTED = []
@@ -101,7 +107,21 @@ def prepare(name):
     text = open(props).read()
     if "PCDDCoeffs { porosity kernel; }" not in text:
         fail(f"{props} has no 'PCDDCoeffs {{ porosity kernel; }}' to set")
-    open(props, "w").write(text.replace("PCDDCoeffs { porosity kernel; }", "PCDDCoeffs { porosity %s; }" % PORO))
+    text = text.replace("PCDDCoeffs { porosity kernel; }", "PCDDCoeffs { porosity %s; }" % PORO)
+    if TRANSPORT == "inprocess":
+        # The same DEM input, its coupling fix switched to the in-process transport; pcddFoam
+        # gets the DEM input and the leg's variables in particleSource (run_leg).
+        dem = os.path.join(case, os.path.basename(DEM_INPUT))
+        socket_args = ("transport socket endpoint ${endpoint} connect_timeout 30 &\n"
+                       "                read_timeout 30 porosity")
+        dem_text = open(dem).read()
+        if dem_text.count(socket_args) != 1:
+            fail(f"{DEM_INPUT} has no '{socket_args}' to switch to the in-process transport")
+        open(dem, "w").write(dem_text.replace(socket_args, "transport inprocess porosity"))
+        a = text.index("particleSource")
+        b = text.index("}", a) + 1
+        text = text[:a] + "particleSource\n{\n    PARTICLE_SOURCE\n}" + text[b:]
+    open(props, "w").write(text)
     write_particles(os.path.join(case, "riser.data"))
     r = subprocess.run(["blockMesh"], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        text=True, timeout=60)
@@ -111,8 +131,45 @@ def prepare(name):
     return case
 
 
+def dem_variables(dem_vars):
+    """The leg's DEM variables, with the ones every leg sets."""
+    return dict(porosity_source=PORO, damping=1 if CONTACTS == "damped" else 0, **dem_vars)
+
+
+def run_leg_inprocess(case, tag, end_time, dem_vars):
+    """One in-process leg: pcddFoam to end_time, running the DEM input with dem_vars itself
+    (screen to log.liggghts.TAG.screen); it must exit 0. Returns the DEM screen output."""
+    set_entry(os.path.join(case, "system", "controlDict"), "endTime", end_time)
+    props = os.path.join(case, "constant", "pcddProperties")
+    if not hasattr(run_leg_inprocess, "template"):
+        run_leg_inprocess.template = open(props).read()
+    variables = "".join(f"        {k} {v};\n" for k, v in dem_variables(dem_vars).items())
+    source = (f"type inProcess;\n    demInput \"{os.path.basename(DEM_INPUT)}\";\n"
+              f"    demLog \"log.liggghts.{tag}\";\n    demScreen \"log.liggghts.{tag}.screen\";\n"
+              f"    demVariables\n    {{\n{variables}    }}")
+    open(props, "w").write(run_leg_inprocess.template.replace("PARTICLE_SOURCE", source))
+    foam_log = open(os.path.join(case, f"log.pcddFoam.{tag}"), "w")
+    foam = subprocess.Popen(["timeout", "150", FOAM], cwd=case, stdout=foam_log,
+                            stderr=subprocess.STDOUT, env=dict(os.environ, PWD=case))
+    STARTED.append(foam)
+    try:
+        frc = foam.wait(timeout=160)
+    except subprocess.TimeoutExpired:
+        foam.kill()
+        frc = "killed"
+    screen_file = os.path.join(case, f"log.liggghts.{tag}.screen")
+    screen = open(screen_file).read() if os.path.exists(screen_file) else ""
+    if frc != 0:
+        print(screen[-3000:])
+        print(open(foam_log.name).read()[-3000:])
+        fail(f"{tag}: pcddFoam (inProcess) exited with {frc}")
+    return screen
+
+
 def run_leg(case, tag, end_time, dem_vars):
     """One coupled leg: pcddFoam to end_time, pcdd-liggghts with dem_vars; both must exit 0."""
+    if TRANSPORT == "inprocess":
+        return run_leg_inprocess(case, tag, end_time, dem_vars)
     set_entry(os.path.join(case, "system", "controlDict"), "endTime", end_time)
     endpoint_file = os.path.join(case, "coupling.endpoint")
     if os.path.exists(endpoint_file):
@@ -131,9 +188,8 @@ def run_leg(case, tag, end_time, dem_vars):
         fail(f"{tag}: pcddFoam wrote no coupling.endpoint")
     endpoint = open(endpoint_file).read().strip()
     args = ["timeout", "120", LMP, "-in", os.path.basename(DEM_INPUT), "-log", f"log.liggghts.{tag}",
-            "-var", "endpoint", endpoint, "-var", "porosity_source", PORO,
-            "-var", "damping", "1" if CONTACTS == "damped" else "0"]
-    for k, v in dem_vars.items():
+            "-var", "endpoint", endpoint]
+    for k, v in dem_variables(dem_vars).items():
         args += ["-var", k, str(v)]
     dem = subprocess.run(args, cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True, timeout=150)
