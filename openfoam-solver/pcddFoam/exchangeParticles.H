@@ -18,8 +18,9 @@ if (particleSource)
                 << " reported impulses for " << label(received->size())
                 << " particles, the step had " << n << exit(FatalError);
         }
-        List<vector> deficit(n);
-        List<vector> impulse(n);
+        static List<vector> deficit, impulse;  // kept across steps (see updateParticles.H)
+        deficit.setSize(n);
+        impulse.setSize(n);
         for (label i = 0; i < n; ++i)
         {
             const vector Ii((*received)[i][0], (*received)[i][1], (*received)[i][2]);

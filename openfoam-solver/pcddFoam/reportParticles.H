@@ -15,7 +15,7 @@ if (particleSource)
       : volVectorField(rhoGas*fvc::grad(p))
     );
     // u and ∇p at the particles (one reduction for both).
-    List<vector> Ui, gradPi;
+    static List<vector> Ui, gradPi;  // kept across steps (see updateParticles.H)
     coupling.average(U, Ui, gradP, gradPi);
 
     List<vector>& Fi = stepDrag;

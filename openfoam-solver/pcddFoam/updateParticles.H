@@ -1,6 +1,10 @@
 // Map the particles of this step onto the mesh: porosity and drag coefficients.
 // gasAtParticles holds per-particle results (global, identical on all ranks).
-pcdd::foam::GasAtParticles gasAtParticles;
+// The per-particle buffers of this file and of reportParticles.H/exchangeParticles.H are
+// static: kept from step to step, so a step reuses their storage instead of allocating (and
+// having the kernel zero-fill) new memory of nParticles entries each; every entry is written
+// before it is read in each step.
+static pcdd::foam::GasAtParticles gasAtParticles;
 pcddFoam::particleMeshCoupling::porosityStats porosityStats;
 if (particleSource)
 {
@@ -42,15 +46,17 @@ if (particleSource)
     }
 
     // u, ε and ν at the particles (one reduction for the three).
-    List<vector> Ui;
-    List<scalar> epsCell, nuI;
+    static List<vector> Ui;
+    static List<scalar> epsCell, nuI;
     {
         const tmp<volScalarField> tnu(laminarTransport.nu());
         coupling.average(U, Ui, alpha, epsCell, tnu(), nuI);
     }
 
-    List<scalar> betaI(n);
-    List<vector> betaV(n);
+    static List<scalar> betaI;
+    static List<vector> betaV;
+    betaI.setSize(n);
+    betaV.setSize(n);
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.porosity.resize(n);
     gasAtParticles.beta.resize(n);

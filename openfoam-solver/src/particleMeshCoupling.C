@@ -286,7 +286,9 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
     start_[nParticles_] = cell_.size();
 
     // Normalise with the global total so that Σ_c w_ic = 1 over all processes.
-    List<scalar> total(nParticles_, 0.0);
+    List<scalar>& total = total_;
+    total.setSize(nParticles_);
+    total = 0.0;
     for (label i = 0; i < nParticles_; ++i)
         for (label e = start_[i]; e < start_[i + 1]; ++e)
             total[i] += weight_[e];
@@ -346,8 +348,11 @@ particleMeshCoupling::porosityStats particleMeshCoupling::porosity
 ) const
 {
     porosityStats stats;
-    scalarField solid(mesh_.nCells(), 0.0);
-    List<scalar> Vp(nParticles_);
+    scalarField& solid = solid_;
+    solid.setSize(mesh_.nCells());
+    solid = 0.0;
+    List<scalar>& Vp = Vp_;
+    Vp.setSize(nParticles_);
     forAll(Vp, i) Vp[i] = particleVolume(diameter_[i]);
     deposit(Vp, solid);
     forAll(Vp, i)
@@ -384,28 +389,33 @@ particleMeshCoupling::porosityStats particleMeshCoupling::porosity
 }
 
 
+// Into out (resized, its storage reused when large enough): Σ_c w_ic f_c per particle.
 template<class Type>
-static List<Type> localAverage
+static void localAverage
 (
     const labelList& start,
     const DynamicList<label>& cell,
     const DynamicList<scalar>& weight,
     label n,
-    const Field<Type>& f
+    const Field<Type>& f,
+    List<Type>& out
 )
 {
-    List<Type> out(n, Zero);
+    out.setSize(n);
     for (label i = 0; i < n; ++i)
+    {
+        Type s(Zero);
         for (label e = start[i]; e < start[i + 1]; ++e)
-            out[i] += weight[e]*f[cell[e]];
-    return out;
+            s += weight[e]*f[cell[e]];
+        out[i] = s;
+    }
 }
 
 
 List<scalar> particleMeshCoupling::average(const volScalarField& f) const
 {
-    List<scalar> out =
-        localAverage(start_, cell_, weight_, nParticles_, f.primitiveField());
+    List<scalar> out;
+    localAverage(start_, cell_, weight_, nParticles_, f.primitiveField(), out);
     combine(out.begin(), nParticles_, 1);
     return out;
 }
@@ -413,8 +423,8 @@ List<scalar> particleMeshCoupling::average(const volScalarField& f) const
 
 List<vector> particleMeshCoupling::average(const volVectorField& f) const
 {
-    List<vector> out =
-        localAverage(start_, cell_, weight_, nParticles_, f.primitiveField());
+    List<vector> out;
+    localAverage(start_, cell_, weight_, nParticles_, f.primitiveField(), out);
     // A vector is 3 contiguous scalars (VectorSpace): the list is 3n scalars.
     combine(reinterpret_cast<scalar*>(out.begin()), nParticles_, 3);
     return out;
@@ -426,9 +436,12 @@ void particleMeshCoupling::combineColumns
     const List<std::pair<scalar*, int>>& columns
 ) const
 {
+    // Serial and replicated: combine() does nothing, so neither does the packing.
+    if (!dist_ && !Pstream::parRun()) return;
     int width = 0;
     for (const auto& c : columns) width += c.second;
-    List<scalar> packed(nParticles_*width);
+    List<scalar>& packed = packed_;
+    packed.setSize(nParticles_*width);
     for (label i = 0; i < nParticles_; ++i)
     {
         label k = i*width;
@@ -454,9 +467,9 @@ void particleMeshCoupling::average
     const volScalarField& b, List<scalar>& bi
 ) const
 {
-    ui = localAverage(start_, cell_, weight_, nParticles_, u.primitiveField());
-    ai = localAverage(start_, cell_, weight_, nParticles_, a.primitiveField());
-    bi = localAverage(start_, cell_, weight_, nParticles_, b.primitiveField());
+    localAverage(start_, cell_, weight_, nParticles_, u.primitiveField(), ui);
+    localAverage(start_, cell_, weight_, nParticles_, a.primitiveField(), ai);
+    localAverage(start_, cell_, weight_, nParticles_, b.primitiveField(), bi);
     combineColumns
     ({
         {reinterpret_cast<scalar*>(ui.begin()), 3},
@@ -472,8 +485,8 @@ void particleMeshCoupling::average
     const volVectorField& g, List<vector>& gi
 ) const
 {
-    ui = localAverage(start_, cell_, weight_, nParticles_, u.primitiveField());
-    gi = localAverage(start_, cell_, weight_, nParticles_, g.primitiveField());
+    localAverage(start_, cell_, weight_, nParticles_, u.primitiveField(), ui);
+    localAverage(start_, cell_, weight_, nParticles_, g.primitiveField(), gi);
     combineColumns
     ({
         {reinterpret_cast<scalar*>(ui.begin()), 3},

@@ -154,6 +154,13 @@ private:
     DynamicList<label> cell_;
     DynamicList<scalar> weight_;
     List<scalar> diameter_;
+
+    // Work buffers of the per-step operations, kept across steps so that a step allocates
+    // (and the kernel zero-fills) no new memory: nParticles or nCells entries each.
+    List<scalar> total_;               // update(): Σ_c w_ic before normalising
+    mutable List<scalar> Vp_;          // porosity(): particle volumes
+    mutable scalarField solid_;        // porosity(): deposited solid volume per cell
+    mutable List<scalar> packed_;      // combineColumns(): interleaved columns
 };
 
 } // End namespace pcddFoam

@@ -84,17 +84,19 @@ void SocketParticleSource::connect_and_handshake() {
 }
 
 void SocketParticleSource::receive_state() {
-  std::vector<double> packed;
+  std::vector<double>& packed = packed_state_;
   if (replication_.master) {
     try {
       if (!peer_) connect_and_handshake();
       const coupling::ParticleState s = peer_->receive_particle_state();
       const std::size_t n = s.size();
       ids_.assign(s.id.begin(), s.id.end());
-      std::unordered_map<std::int64_t, int> seen;
-      for (auto id : s.id)
-        if (seen[id]++) throw coupling::ProtocolError("particle id " + std::to_string(id) +
-                                                      " twice in one particle state");
+      // id -> index, also used by receive() to match the reply; a second id is an error.
+      index_.clear();
+      for (std::size_t i = 0; i < n; ++i)
+        if (!index_.emplace(s.id[i], i).second)
+          throw coupling::ProtocolError("particle id " + std::to_string(s.id[i]) +
+                                        " twice in one particle state");
       packed.resize(1 + kStateFields * n);
       packed[0] = static_cast<double>(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -147,13 +149,13 @@ const ParticleSet& SocketParticleSource::particles(double, double dt) {
 
 void SocketParticleSource::receive(const GasAtParticles& gas) {
   const std::size_t n = set_.size();
-  std::vector<double> packed;
+  std::vector<double>& packed = packed_impulse_;
   if (replication_.master) {
     try {
       if (gas.beta.size() != n || gas.gas_velocity.size() != n || gas.grad_p.size() != n)
         throw coupling::CouplingError("gas data for " + std::to_string(gas.beta.size()) +
                                       " particles, the state has " + std::to_string(n));
-      coupling::FluidAtParticles f;
+      coupling::FluidAtParticles& f = fluid_;
       f.id.assign(ids_.begin(), ids_.end());
       f.beta = gas.beta;
       f.gas_velocity.resize(3 * n);
@@ -165,8 +167,7 @@ void SocketParticleSource::receive(const GasAtParticles& gas) {
         }
       peer_->send(f);
       const coupling::ExchangedMomentum m = peer_->receive_exchanged_momentum();
-      std::unordered_map<std::int64_t, std::size_t> index;
-      for (std::size_t i = 0; i < n; ++i) index[ids_[i]] = i;
+      const std::unordered_map<std::int64_t, std::size_t>& index = index_;  // of receive_state()
       // A particle missing from the reply (deleted on the DEM side) received nothing.
       packed.assign(3 * n, 0.0);
       for (std::size_t j = 0; j < m.size(); ++j) {
