@@ -6,51 +6,29 @@ velocity, momentum conservation, stock LIGGGHTS with an explicit drag force).
 usage: coupled_check.py MODE PCDD_LIGGGHTS PEER INPUTS WORKDIR [SETTLING_REFERENCE | LIGGGHTS]
 
 Every process runs under a time-out, so nothing can hang the test suite."""
-import atexit
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import coupled_runs  # noqa: E402  (socket folder, background processes killed at exit)
+from coupled_runs import STARTED, fail  # noqa: E402
 
 MODE, LMP, PEER, INPUTS, WORK = sys.argv[1:6]
 EXTRA = sys.argv[6] if len(sys.argv) > 6 else None
 os.makedirs(WORK, exist_ok=True)
-# UNIX socket paths are limited to 107 bytes: keep them in a short temporary folder.
-SOCKDIR = tempfile.mkdtemp(prefix="pcdd-cpl-")
+SOCKDIR = coupled_runs.SOCKDIR
 
 # Particle and gas of DESIGN §1.5 (micro riser).
 D, RHO_P, RHO_G, MU, G = 54e-6, 930.0, 1.28, 1.7e-5, 9.81
 
 
-STARTED = []  # background processes, killed at exit if still running (no leftovers)
-
-
-@atexit.register
-def _kill_leftovers():
-    for p in STARTED:
-        if p.poll() is None:
-            p.kill()
-    shutil.rmtree(SOCKDIR, ignore_errors=True)
-
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
-
-
 def start_peer(name, args, endpoint=None):
     """Starts uniform_gas_peer listening at a fresh UNIX socket (or `endpoint`)."""
-    endpoint = endpoint or "unix:" + os.path.join(SOCKDIR, name + ".sock")
-    out = open(os.path.join(WORK, name + ".peer.out"), "w")
-    cmd = [PEER, "--endpoint", endpoint, "--connect-timeout", "20",
-           "--read-timeout", "20", "--report", os.path.join(WORK, name + ".report")] + args
-    proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=WORK)
-    STARTED.append(proc)
-    return proc, endpoint
+    return coupled_runs.start_peer(PEER, WORK, name, args, endpoint)
 
 
 def lammps_cmd(name, variables, nprocs=1, script="in.coupled_particles"):

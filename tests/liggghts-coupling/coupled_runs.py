@@ -49,9 +49,10 @@ def run(cmd, work, name, nprocs=1, timeout=120):
     return proc.returncode, time.time() - t0, proc.stdout
 
 
-def start_peer(peer, work, name, args):
-    """uniform_gas_peer listening at a fresh UNIX socket; returns (process, endpoint)."""
-    endpoint = "unix:" + os.path.join(SOCKDIR, name + ".sock")
+def start_peer(peer, work, name, args, endpoint=None):
+    """uniform_gas_peer listening at a fresh UNIX socket (or `endpoint`); returns (process,
+    endpoint)."""
+    endpoint = endpoint or "unix:" + os.path.join(SOCKDIR, name + ".sock")
     out = open(os.path.join(work, name + ".peer.out"), "w")
     cmd = [peer, "--endpoint", endpoint, "--connect-timeout", "20", "--read-timeout", "20",
            "--report", os.path.join(work, name + ".report")] + args
