@@ -26,7 +26,7 @@ void require_finite_vector(const std::string& name, const Eigen::Vector3d& v) {
 // part of the support that can reach the row (porosity_pair_sums.inc): smaller cells follow
 // the support's circle (sphere) more closely but make more, shorter rows. Measured
 // (bench/core/README.md).
-constexpr int kCellsPerSupport = 3;
+constexpr int kCellsPerSupport = 2;
 
 detail::PairSumIsa to_detail(PorositySimd s) {
   switch (s) {
@@ -54,23 +54,52 @@ PorositySimd from_detail(detail::PairSumIsa s) {
   return PorositySimd::scalar;
 }
 
-// Forward rows of the half (pair-once) search and their trimmed half-widths. `tol` is a
-// rounding margin on distances: a row or x range is kept whenever a pair inside the support
-// could, after rounding in the binning, fall in it.
-void forward_rows(int dim, long reach, double edge, double support, double tol,
-                  std::vector<detail::ForwardRow>& rows) {
-  rows.clear();
+// Rows of cells around a point's own row and their trimmed half-widths: the forward rows of
+// the half (pair-once) search among evaluated points, and every row of the support (its own
+// included) for the contributing-only points. `tol` is a rounding margin on distances: a row
+// or x range is kept whenever a pair inside the support could, after rounding in the
+// binning, fall in it.
+void support_rows(int dim, long reach, double edge, double support, double tol,
+                  std::vector<detail::ForwardRow>& forward, std::vector<detail::ForwardRow>& full) {
+  forward.clear();
+  full.clear();
   const double s2 = support * support;
   auto gap = [&](long d) { return std::max(static_cast<double>(std::labs(d) - 1) * edge - tol, 0.0); };
-  auto add = [&](long dy, long dz) {
+  auto add = [&](std::vector<detail::ForwardRow>& rows, long dy, long dz) {
     const double g2 = gap(dy) * gap(dy) + gap(dz) * gap(dz);
     if (g2 >= s2) return;  // no point of that row can be within the support
     rows.push_back({dy, dz, std::sqrt(s2 - g2) + tol});
   };
-  for (long dy = 1; dy <= reach; ++dy) add(dy, 0);
+  for (long dy = 1; dy <= reach; ++dy) add(forward, dy, 0);
   if (dim == 3)
     for (long dz = 1; dz <= reach; ++dz)
-      for (long dy = -reach; dy <= reach; ++dy) add(dy, dz);
+      for (long dy = -reach; dy <= reach; ++dy) add(forward, dy, dz);
+  const long zreach = dim == 3 ? reach : 0;
+  for (long dz = -zreach; dz <= zreach; ++dz)
+    for (long dy = -reach; dy <= reach; ++dy) add(full, dy, dz);
+}
+
+// near[c] = 1 where a cell of the same row (the same cell coordinates but along x) within
+// `reach` cells of c holds a contributing-only point: the sum skips a row of the support on
+// one load where this is 0, and computes the run's exact x range only where it is not.
+// A sliding window along each row of cells, O(cells).
+void mark_near_passive(const CellList& cells, const std::vector<std::uint32_t>& pstart,
+                       long reach, std::vector<std::uint8_t>& near,
+                       std::vector<std::uint32_t>& scratch) {
+  const std::size_t ncell = cells.cell_count();
+  const std::size_t len = cells.cells_per_axis()[0];
+  const std::size_t r = static_cast<std::size_t>(reach);
+  near.resize(ncell);
+  scratch.resize(len + 1);
+  for (std::size_t c0 = 0; c0 < ncell; c0 += len) {  // x runs fastest: rows are contiguous
+    scratch[0] = 0;  // prefix counts of occupied cells along the row
+    for (std::size_t k = 0; k < len; ++k)
+      scratch[k + 1] = scratch[k] + (pstart[c0 + k + 1] > pstart[c0 + k] ? 1 : 0);
+    for (std::size_t k = 0; k < len; ++k) {
+      const std::size_t lo = k > r ? k - r : 0, hi = std::min(len, k + r + 1);
+      near[c0 + k] = scratch[hi] > scratch[lo] ? 1 : 0;
+    }
+  }
 }
 
 // The evaluated particles are a prefix of all particles (the rest are MPI ghosts).
@@ -233,17 +262,25 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   }
   const double tol = 1e-6 * edge + 1e-12 * extent;
 
-  // Copy the points into cell order, one array per coordinate and for the weight: the
-  // neighbours of a row are then contiguous and read as whole vectors. Padding past the end
-  // (outside every support, weight 0) lets a vector step overrun the last run; its lanes are
-  // masked. The padding is no farther than the points are from each other, so its kernel
-  // (computed, then discarded) cannot overflow: OpenFOAM traps floating-point overflow. Every
-  // block starts on a 64-byte boundary, so steps at multiples of 8 points are aligned.
+  // Split the points into the evaluated ones (input index < n_eval) and the contributing-only
+  // ones (ghosts and wall images), each copied into cell order, one array per coordinate and
+  // for the weight: the neighbours of a row are then contiguous and read as whole vectors.
+  // Padding past the end (outside every support, weight 0) lets a vector step overrun the
+  // last run; its lanes are masked. The padding is no farther than the points are from each
+  // other, so its kernel (computed, then discarded) cannot overflow: OpenFOAM traps
+  // floating-point overflow. Every block starts on a 64-byte boundary, so steps at multiples
+  // of 8 points are aligned.
   const std::vector<std::uint32_t>& order = cells.order();
+  const std::vector<std::uint32_t>& cell_start = cells.cell_start();
+  const std::size_t ncell = cells.cell_count();
+  const std::size_t n_active = n_eval, n_passive = m - n_eval;
   constexpr std::size_t kVector = 8;  // doubles per 64 bytes
-  const std::size_t block = (m + detail::kPairSumPadding + kVector - 1) / kVector * kVector;
+  auto padded = [&](std::size_t count) {
+    return (count + detail::kPairSumPadding + kVector - 1) / kVector * kVector;
+  };
+  const std::size_t block = padded(n_active), pblock = padded(n_passive);
   std::vector<double>& buf = work_.sorted;
-  buf.resize(5 * block + kVector);
+  buf.resize(5 * block + 4 * pblock + kVector);
   const std::size_t misalign =
       (reinterpret_cast<std::uintptr_t>(buf.data()) / sizeof(double)) % kVector;
   double* base = buf.data() + (misalign == 0 ? 0 : kVector - misalign);
@@ -252,36 +289,75 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   double* const sz = base + 2 * block;
   double* const sw = base + 3 * block;
   double* const acc = base + 4 * block;
+  double* const px = base + 5 * block;
+  double* const py = px + pblock;
+  double* const pz = px + 2 * pblock;
+  double* const pw = px + 3 * pblock;
+  std::vector<std::uint32_t>& astart = work_.active_start;
+  std::vector<std::uint32_t>& pstart = work_.passive_start;
+  std::vector<std::uint32_t>& active_index = work_.active_index;
+  astart.resize(ncell + 1);
+  pstart.resize(ncell + 1);
+  active_index.resize(n_active);
+  const double* pts = work_.points.data();
+  std::size_t na = 0, np = 0;
+  for (std::size_t c = 0; c < ncell; ++c) {
+    astart[c] = static_cast<std::uint32_t>(na);
+    pstart[c] = static_cast<std::uint32_t>(np);
+    for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+      const std::uint32_t idx = order[k];
+      const double* rec = pts + idx * stride;
+      if (idx < n_eval) {
+        sx[na] = rec[0];
+        sy[na] = rec[1];
+        if (dim == 3) sz[na] = rec[2];
+        sw[na] = rec[dim];
+        active_index[na++] = idx;
+      } else {
+        px[np] = rec[0];
+        py[np] = rec[1];
+        if (dim == 3) pz[np] = rec[2];
+        pw[np++] = rec[dim];
+      }
+    }
+  }
+  astart[ncell] = static_cast<std::uint32_t>(na);
+  pstart[ncell] = static_cast<std::uint32_t>(np);
   const double far = 2.0 * extent + 10.0 * s;
-  auto fill = [&](double* v, int field, double pad) {
-    for (std::size_t k = 0; k < m; ++k) v[k] = work_.points[order[k] * stride + field];
-    std::fill(v + m, v + block, pad);
-  };
-  fill(sx, 0, far);
-  fill(sy, 1, far);
-  if (dim == 3) fill(sz, 2, far);
-  fill(sw, dim, 0.0);
+  for (double* v : {sx, sy, sz}) std::fill(v + n_active, v + block, far);
+  std::fill(sw + n_active, sw + block, 0.0);
+  for (double* v : {px, py, pz}) std::fill(v + n_passive, v + pblock, far);
+  std::fill(pw + n_passive, pw + pblock, 0.0);
   std::fill(acc, acc + block, 0.0);
+  mark_near_passive(cells, pstart, reach, work_.near_passive, work_.dilation);
 
   detail::PairSumInput in;
   in.cells = &cells;
+  in.start = astart.data();
   in.x = sx;
   in.y = sy;
   in.z = dim == 3 ? sz : nullptr;
   in.weight = sw;
   in.acc = acc;
+  in.passive_start = pstart.data();
+  in.passive_x = px;
+  in.passive_y = py;
+  in.passive_z = dim == 3 ? pz : nullptr;
+  in.passive_weight = pw;
+  in.near_passive = work_.near_passive.data();
   in.h = options_.h;
   in.own_half_width = s + tol;
-  forward_rows(dim, reach, edge, s, tol, work_.rows);
+  support_rows(dim, reach, edge, s, tol, work_.rows, work_.full_rows);
   in.rows = work_.rows.data();
   in.row_count = work_.rows.size();
+  in.full_rows = work_.full_rows.data();
+  in.full_row_count = work_.full_rows.size();
   detail::pair_sums(to_detail(simd_), dim, in);
 
   // Back to input order; only the evaluated particles are returned.
   const double sigma = QuinticKernel(dim, options_.h).sigma();
   sums.resize(n_eval);
-  for (std::size_t k = 0; k < m; ++k)
-    if (order[k] < n_eval) sums[order[k]] = sigma * acc[k];
+  for (std::size_t k = 0; k < n_active; ++k) sums[active_index[k]] = sigma * acc[k];
 }
 
 void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const double* diameters,

@@ -11,20 +11,33 @@
 
 namespace pcdd::detail {
 
-// Points in cell order as separate arrays (x, y, z, weight V_j/t), each padded with at least
-// kPairSumPadding entries after the last point so that whole vectors can be read past the end
-// of a run; acc (padded the same) receives the unnormalised sums Σ_j w(r/h) V_j/t.
+// The evaluated (active) points and the contributing-only (passive) ones (MPI ghosts, wall
+// images), each set in cell order on the grid of `cells` as separate arrays (x, y, z, weight
+// V_j/t), each padded with at least kPairSumPadding entries after the last point so that
+// whole vectors can be read past the end of a run; start / passive_start are the sets' cell
+// starts (cell_count() + 1 entries). acc (active, padded the same) receives the unnormalised
+// sums Σ_j w(r/h) V_j/t. near_passive[c] is non-zero where a cell of c's row within the
+// support's reach along x holds a passive point.
 struct PairSumInput {
   const CellList* cells = nullptr;
+  const std::uint32_t* start = nullptr;
   const double* x = nullptr;
   const double* y = nullptr;
   const double* z = nullptr;  // 3D only
   const double* weight = nullptr;
   double* acc = nullptr;
+  const std::uint32_t* passive_start = nullptr;
+  const double* passive_x = nullptr;
+  const double* passive_y = nullptr;
+  const double* passive_z = nullptr;  // 3D only
+  const double* passive_weight = nullptr;
+  const std::uint8_t* near_passive = nullptr;
   double h = 0.0;
   double own_half_width = 0.0;  // the support plus the rounding margin
-  const ForwardRow* rows = nullptr;
+  const ForwardRow* rows = nullptr;  // forward rows of the pair-once search
   std::size_t row_count = 0;
+  const ForwardRow* full_rows = nullptr;  // every row of the support, for passive points
+  std::size_t full_row_count = 0;
 };
 
 constexpr std::size_t kPairSumPadding = 8;

@@ -269,6 +269,52 @@ TEST(PorosityEstimator, GhostsContributeButAreNotEvaluated) {
   expect_relative_equal(part, brute, 1e-12);
 }
 
+// Evaluated particles and contributing-only ones (ghosts, wall images) take separate paths in
+// the sum (evaluated pairs once, the others from each evaluated particle): with both kinds
+// mixed in space and walls making images of both, every instruction set equals the O(N²) sum.
+TEST(PorosityEstimator, MixedGhostsAndWallsEqualBruteForceOnEveryInstructionSet) {
+  struct Scene {
+    const char* name;
+    pcdd::PorosityOptions options;
+    Particles particles;
+    std::size_t n_eval;
+  };
+  std::vector<Scene> scenes;
+  {
+    pcdd::PorosityOptions o = options_2d();
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});
+    scenes.push_back({"2D, two walls", o, random_box(3000, 50 * kD, 40 * kD, kD, 31), 1700});
+  }
+  {
+    pcdd::PorosityOptions o = options_3d();
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+    scenes.push_back({"3D, one wall", o, random_box(3000, 25 * kD, 20 * kD, 30 * kD, 32), 900});
+  }
+  scenes.push_back({"2D dense cluster", options_2d(), random_box(600, 4 * kD, 4 * kD, kD, 33), 250});
+  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
+                                     pcdd::PorositySimd::avx512};
+  int tried = 0;
+  for (pcdd::PorositySimd simd : sets) {
+    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) continue;
+    ++tried;
+    for (const Scene& sc : scenes) {
+      SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
+      pcdd::KernelPorosityEstimator est(sc.options);
+      est.set_instruction_set(simd);
+      std::vector<double> fast, brute;
+      // random_box's points are in random order: the first n_eval are spread over the box.
+      est.solid_sums(sc.particles.xyz.data(), sc.particles.d.data(), sc.n_eval,
+                     sc.particles.size(), fast);
+      est.solid_sums_brute_force(sc.particles.xyz.data(), sc.particles.d.data(), sc.n_eval,
+                                 sc.particles.size(), brute);
+      ASSERT_EQ(fast.size(), sc.n_eval);
+      expect_relative_equal(fast, brute, 1e-12);
+    }
+  }
+  EXPECT_GE(tried, 1);
+}
+
 // Two MPI-like sub-domains split at x = L/2, each passing its own particles followed by the
 // other side's particles within the support (its ghosts), reproduce the serial result — also
 // for particles near the wall, whose ghost neighbours must be mirrored too.

@@ -68,11 +68,20 @@ struct PorosityWorkspace {
   // come first, then the wall images.
   std::vector<double> points;
   CellList cells;
-  // The same points in cell order as blocks x, y, z, V_j / t and the unnormalised sums, each
-  // block aligned to 64 bytes and padded, so that the neighbours of a row of cells are read
-  // as whole aligned vectors.
+  // The same points in cell order as blocks x, y, z, V_j / t and the unnormalised sums (the
+  // evaluated points), then x, y, z, V_j / t (the others), each block aligned to 64 bytes and
+  // padded, so that the neighbours of a row of cells are read as whole aligned vectors.
   std::vector<double> sorted;
   std::vector<detail::ForwardRow> rows;
+  std::vector<detail::ForwardRow> full_rows;
+  // The evaluated points and the contributing-only ones (ghosts, wall images) are kept apart:
+  // their cell starts, the cells near the latter along x, and the input index of each evaluated
+  // point.
+  std::vector<std::uint32_t> active_start;
+  std::vector<std::uint32_t> passive_start;
+  std::vector<std::uint32_t> active_index;
+  std::vector<std::uint8_t> near_passive;
+  std::vector<std::uint32_t> dilation;
 };
 
 // Instruction sets of the kernel sum. `automatic` (the default) takes the fastest the CPU
