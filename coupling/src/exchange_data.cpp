@@ -36,69 +36,106 @@ void check_lengths(const ExchangedMomentum& m) {
   check_length("momentum message", "impulse", m.impulse.size(), m.size(), 3);
 }
 
+constexpr std::size_t kI64 = sizeof(std::int64_t), kF64 = sizeof(double);
+
 }  // namespace
 
-std::vector<std::uint8_t> encode(const ParticleState& s) {
+void encode(const ParticleState& s, std::vector<std::uint8_t>& out) {
   check_lengths(s);
-  WireWriter w;
+  const std::size_t n = s.size();
+  WireWriter w(out);
+  w.reserve(WireWriter::array_bytes(n, kI64) + 2 * WireWriter::array_bytes(3 * n, kF64) +
+            2 * WireWriter::array_bytes(n, kF64));
   w.i64_array(s.id);
   w.f64_array(s.position);
   w.f64_array(s.velocity);
   w.f64_array(s.diameter);
   w.f64_array(s.porosity);
-  return w.take();
 }
 
-ParticleState decode_particle_state(const std::vector<std::uint8_t>& payload) {
-  WireReader r(payload.data(), payload.size(), "particles message");
-  ParticleState s;
-  s.id = r.i64_array();
-  s.position = r.f64_array();
-  s.velocity = r.f64_array();
-  s.diameter = r.f64_array();
-  s.porosity = r.f64_array();
+void decode(const std::uint8_t* payload, std::size_t size, ParticleState& s) {
+  WireReader r(payload, size, "particles message");
+  r.i64_array(s.id);
+  r.f64_array(s.position);
+  r.f64_array(s.velocity);
+  r.f64_array(s.diameter);
+  r.f64_array(s.porosity);
   r.expect_end();
   check_lengths(s);
-  return s;
 }
 
-std::vector<std::uint8_t> encode(const FluidAtParticles& f) {
+void encode(const FluidAtParticles& f, std::vector<std::uint8_t>& out) {
   check_lengths(f);
-  WireWriter w;
+  const std::size_t n = f.size();
+  WireWriter w(out);
+  w.reserve(WireWriter::array_bytes(n, kI64) + WireWriter::array_bytes(n, kF64) +
+            2 * WireWriter::array_bytes(3 * n, kF64));
   w.i64_array(f.id);
   w.f64_array(f.beta);
   w.f64_array(f.gas_velocity);
   w.f64_array(f.pressure_gradient);
-  return w.take();
 }
 
-FluidAtParticles decode_fluid_at_particles(const std::vector<std::uint8_t>& payload) {
-  WireReader r(payload.data(), payload.size(), "fluid message");
-  FluidAtParticles f;
-  f.id = r.i64_array();
-  f.beta = r.f64_array();
-  f.gas_velocity = r.f64_array();
-  f.pressure_gradient = r.f64_array();
+void decode(const std::uint8_t* payload, std::size_t size, FluidAtParticles& f) {
+  WireReader r(payload, size, "fluid message");
+  r.i64_array(f.id);
+  r.f64_array(f.beta);
+  r.f64_array(f.gas_velocity);
+  r.f64_array(f.pressure_gradient);
   r.expect_end();
   check_lengths(f);
-  return f;
+}
+
+void encode(const ExchangedMomentum& m, std::vector<std::uint8_t>& out) {
+  check_lengths(m);
+  const std::size_t n = m.size();
+  WireWriter w(out);
+  w.reserve(WireWriter::array_bytes(n, kI64) + WireWriter::array_bytes(3 * n, kF64));
+  w.i64_array(m.id);
+  w.f64_array(m.impulse);
+}
+
+void decode(const std::uint8_t* payload, std::size_t size, ExchangedMomentum& m) {
+  WireReader r(payload, size, "momentum message");
+  r.i64_array(m.id);
+  r.f64_array(m.impulse);
+  r.expect_end();
+  check_lengths(m);
+}
+
+std::vector<std::uint8_t> encode(const ParticleState& s) {
+  std::vector<std::uint8_t> out;
+  encode(s, out);
+  return out;
+}
+
+std::vector<std::uint8_t> encode(const FluidAtParticles& f) {
+  std::vector<std::uint8_t> out;
+  encode(f, out);
+  return out;
 }
 
 std::vector<std::uint8_t> encode(const ExchangedMomentum& m) {
-  check_lengths(m);
-  WireWriter w;
-  w.i64_array(m.id);
-  w.f64_array(m.impulse);
-  return w.take();
+  std::vector<std::uint8_t> out;
+  encode(m, out);
+  return out;
+}
+
+ParticleState decode_particle_state(const std::vector<std::uint8_t>& payload) {
+  ParticleState s;
+  decode(payload.data(), payload.size(), s);
+  return s;
+}
+
+FluidAtParticles decode_fluid_at_particles(const std::vector<std::uint8_t>& payload) {
+  FluidAtParticles f;
+  decode(payload.data(), payload.size(), f);
+  return f;
 }
 
 ExchangedMomentum decode_exchanged_momentum(const std::vector<std::uint8_t>& payload) {
-  WireReader r(payload.data(), payload.size(), "momentum message");
   ExchangedMomentum m;
-  m.id = r.i64_array();
-  m.impulse = r.f64_array();
-  r.expect_end();
-  check_lengths(m);
+  decode(payload.data(), payload.size(), m);
   return m;
 }
 

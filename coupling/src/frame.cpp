@@ -21,12 +21,20 @@ const char* to_string(MessageType t) {
 }
 
 std::vector<std::uint8_t> encode_frame_header(MessageType type, std::uint64_t payload_size) {
-  WireWriter w;
-  w.u32(kFrameMagic);
-  w.u16(kProtocolVersion);
-  w.u16(static_cast<std::uint16_t>(type));
-  w.u64(payload_size);
-  return w.take();
+  std::vector<std::uint8_t> h(kFrameHeaderSize);
+  write_frame_header(type, payload_size, h.data());
+  return h;
+}
+
+void write_frame_header(MessageType type, std::uint64_t payload_size, std::uint8_t* out) {
+  // magic u32, version u16, type u16, payload length u64; native byte order = little-endian,
+  // as WireWriter/WireReader (decode_frame_header reads it with WireReader).
+  const std::uint32_t magic = kFrameMagic;
+  const std::uint16_t version = kProtocolVersion, t = static_cast<std::uint16_t>(type);
+  std::memcpy(out, &magic, 4);
+  std::memcpy(out + 4, &version, 2);
+  std::memcpy(out + 6, &t, 2);
+  std::memcpy(out + 8, &payload_size, 8);
 }
 
 FrameHeader decode_frame_header(const std::uint8_t* bytes) {

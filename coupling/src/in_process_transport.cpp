@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <vector>
 
 #include "pcdd/coupling/coupling_error.hpp"
 
@@ -11,11 +12,15 @@ namespace pcdd::coupling {
 namespace {
 
 // Shared state of one connection: a queue per direction and who is still there.
+// Payload buffers circulate instead of being allocated per frame: a receiver swaps the queued
+// payload into its Frame and hands its previous buffer to `spare`, where the next send takes
+// it (so in a steady exchange no frame allocates).
 struct Channel {
   std::mutex m;
   std::condition_variable cv;
   std::deque<Frame> queue[2];  // queue[k]: frames waiting for end k
   bool open[2] = {true, true};
+  std::vector<std::vector<std::uint8_t>> spare;
 };
 
 class InProcessTransport final : public Transport {
@@ -28,11 +33,18 @@ class InProcessTransport final : public Transport {
     std::lock_guard<std::mutex> lock(c_->m);
     if (!c_->open[end_]) throw CouplingError("send on a closed coupling transport");
     if (!c_->open[1 - end_]) throw PeerLostError("in-process coupling peer is gone");
-    c_->queue[1 - end_].push_back(Frame{type, payload});
+    std::vector<std::uint8_t> buffer;
+    if (!c_->spare.empty()) {
+      buffer.swap(c_->spare.back());
+      c_->spare.pop_back();
+    }
+    buffer.assign(payload.begin(), payload.end());  // within the buffer's capacity: no allocation
+    c_->queue[1 - end_].push_back(Frame{type, std::move(buffer)});
     c_->cv.notify_all();
   }
 
-  Frame receive() override {
+  using Transport::receive;
+  void receive(Frame& into) override {
     std::unique_lock<std::mutex> lock(c_->m);
     if (!c_->open[end_]) throw CouplingError("receive on a closed coupling transport");
     auto& q = c_->queue[end_];
@@ -40,9 +52,12 @@ class InProcessTransport final : public Transport {
         lock, std::chrono::duration<double>(read_timeout_),
         [&] { return !q.empty() || !c_->open[1 - end_]; });
     if (!q.empty()) {
-      Frame f = std::move(q.front());
+      Frame& f = q.front();
+      into.type = f.type;
+      into.payload.swap(f.payload);
+      if (f.payload.capacity() > 0) c_->spare.push_back(std::move(f.payload));
       q.pop_front();
-      return f;
+      return;
     }
     if (!ready)
       throw TimeoutError("in-process coupling peer sent nothing for " +

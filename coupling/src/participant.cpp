@@ -23,8 +23,9 @@ void Participant::require(State s, const char* call) const {
   }
 }
 
-Frame Participant::receive_expected(MessageType type) {
-  Frame f = transport_->receive();
+const Frame& Participant::receive_expected(MessageType type) {
+  Frame& f = frame_;
+  transport_->receive(f);
   if (f.type == MessageType::error)
     throw CouplingError("coupling peer stopped with an error: " +
                         std::string(f.payload.begin(), f.payload.end()));
@@ -53,27 +54,48 @@ int Participant::dem_steps_per_coupling() const {
 
 void Participant::send(const ParticleState& s) {
   require(State::coupled, "send(ParticleState)");
-  transport_->send(MessageType::particles, encode(s));
+  encode(s, encoded_);
+  transport_->send(MessageType::particles, encoded_);
 }
 void Participant::send(const FluidAtParticles& f) {
   require(State::coupled, "send(FluidAtParticles)");
-  transport_->send(MessageType::fluid, encode(f));
+  encode(f, encoded_);
+  transport_->send(MessageType::fluid, encoded_);
 }
 void Participant::send(const ExchangedMomentum& m) {
   require(State::coupled, "send(ExchangedMomentum)");
-  transport_->send(MessageType::momentum, encode(m));
+  encode(m, encoded_);
+  transport_->send(MessageType::momentum, encoded_);
+}
+void Participant::receive(ParticleState& out) {
+  require(State::coupled, "receive(ParticleState)");
+  const Frame& f = receive_expected(MessageType::particles);
+  decode(f.payload.data(), f.payload.size(), out);
+}
+void Participant::receive(FluidAtParticles& out) {
+  require(State::coupled, "receive(FluidAtParticles)");
+  const Frame& f = receive_expected(MessageType::fluid);
+  decode(f.payload.data(), f.payload.size(), out);
+}
+void Participant::receive(ExchangedMomentum& out) {
+  require(State::coupled, "receive(ExchangedMomentum)");
+  const Frame& f = receive_expected(MessageType::momentum);
+  decode(f.payload.data(), f.payload.size(), out);
 }
 ParticleState Participant::receive_particle_state() {
-  require(State::coupled, "receive_particle_state");
-  return decode_particle_state(receive_expected(MessageType::particles).payload);
+  ParticleState s;
+  receive(s);
+  return s;
 }
 FluidAtParticles Participant::receive_fluid_at_particles() {
-  require(State::coupled, "receive_fluid_at_particles");
-  return decode_fluid_at_particles(receive_expected(MessageType::fluid).payload);
+  FluidAtParticles f;
+  receive(f);
+  return f;
 }
 ExchangedMomentum Participant::receive_exchanged_momentum() {
-  require(State::coupled, "receive_exchanged_momentum");
-  return decode_exchanged_momentum(receive_expected(MessageType::momentum).payload);
+  ExchangedMomentum m;
+  receive(m);
+  return m;
 }
 
 void Participant::finalize() {

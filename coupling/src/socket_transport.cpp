@@ -8,6 +8,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
 #include <sys/un.h>
 #include <thread>
 #include <unistd.h>
@@ -127,9 +128,11 @@ void SocketTransport::close() {
   fd_ = -1;
 }
 
-void SocketTransport::write_all(const std::uint8_t* data, std::size_t n) {
+void SocketTransport::write_all(struct iovec* iov, int count) {
   const auto deadline = deadline_after(options_.read_timeout);
-  while (n > 0) {
+  // Skip empty buffers up front, so that `count == 0` means everything was written.
+  while (count > 0 && iov->iov_len == 0) ++iov, --count;
+  while (count > 0) {
     pollfd p{fd_, POLLOUT, 0};
     const int r = ::poll(&p, 1, ms_left(deadline));
     if (r < 0 && errno == EINTR) continue;
@@ -137,11 +140,22 @@ void SocketTransport::write_all(const std::uint8_t* data, std::size_t n) {
     if (r == 0)
       throw TimeoutError("coupling peer '" + peer_ + "' took no data for " +
                          std::to_string(options_.read_timeout) + " s (read time-out)");
-    const ssize_t w = ::send(fd_, data, n, MSG_NOSIGNAL);
+    msghdr msg{};
+    msg.msg_iov = iov;
+    msg.msg_iovlen = static_cast<decltype(msg.msg_iovlen)>(count);
+    const ssize_t w = ::sendmsg(fd_, &msg, MSG_NOSIGNAL);
     if (w < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (w < 0) throw PeerLostError(sys_error("coupling peer '" + peer_ + "' lost while sending"));
-    data += w;
-    n -= static_cast<std::size_t>(w);
+    // A partial write: drop what went out and resume in the middle of a buffer.
+    std::size_t done = static_cast<std::size_t>(w);
+    while (count > 0 && done >= iov->iov_len) {
+      done -= iov->iov_len;
+      ++iov, --count;
+    }
+    if (count > 0) {
+      iov->iov_base = static_cast<std::uint8_t*>(iov->iov_base) + done;
+      iov->iov_len -= done;
+    }
   }
 }
 
@@ -171,19 +185,24 @@ void SocketTransport::read_all(std::uint8_t* data, std::size_t n, bool frame_sta
 
 void SocketTransport::send(MessageType type, const std::vector<std::uint8_t>& payload) {
   if (fd_ < 0) throw CouplingError("send on a closed coupling transport");
-  const auto header = encode_frame_header(type, payload.size());
-  write_all(header.data(), header.size());
-  if (!payload.empty()) write_all(payload.data(), payload.size());
+  std::uint8_t header[kFrameHeaderSize];
+  write_frame_header(type, payload.size(), header);
+  iovec iov[2];
+  iov[0].iov_base = header;
+  iov[0].iov_len = sizeof header;
+  iov[1].iov_base = const_cast<std::uint8_t*>(payload.data());  // sendmsg only reads it
+  iov[1].iov_len = payload.size();
+  write_all(iov, 2);
 }
 
-Frame SocketTransport::receive() {
+void SocketTransport::receive(Frame& into) {
   if (fd_ < 0) throw CouplingError("receive on a closed coupling transport");
   std::uint8_t header[kFrameHeaderSize];
   read_all(header, sizeof header, true);
   const FrameHeader h = decode_frame_header(header);
-  Frame f{h.type, std::vector<std::uint8_t>(h.payload_size)};
-  if (h.payload_size) read_all(f.payload.data(), f.payload.size(), false);
-  return f;
+  into.type = h.type;
+  into.payload.resize(h.payload_size);  // capacity kept: no allocation for a size seen before
+  if (h.payload_size) read_all(into.payload.data(), into.payload.size(), false);
 }
 
 SocketListener::SocketListener(const std::string& endpoint) : fd_(-1) {

@@ -29,6 +29,11 @@ void UniformGas::use_agreed(const coupling::CouplingSettings& agreed) {
 
 coupling::FluidAtParticles UniformGas::gas_at(const coupling::ParticleState& s) {
   coupling::FluidAtParticles f;
+  gas_at(s, f);
+  return f;
+}
+
+void UniformGas::gas_at(const coupling::ParticleState& s, coupling::FluidAtParticles& f) {
   f.id = s.id;
   f.beta.resize(s.size());
   f.gas_velocity.resize(3 * s.size());
@@ -47,7 +52,6 @@ coupling::FluidAtParticles UniformGas::gas_at(const coupling::ParticleState& s) 
   sent_.clear();
   sent_.insert(s.id.begin(), s.id.end());
   particles_last_ = static_cast<long>(s.size());
-  return f;
 }
 
 void UniformGas::add_momentum(const coupling::ExchangedMomentum& m) {

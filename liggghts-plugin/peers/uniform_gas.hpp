@@ -45,6 +45,8 @@ class UniformGas {
   void use_agreed(const coupling::CouplingSettings& agreed);
 
   // β, u and ∇p for the particles of `s`, same order; remembers their ids for add_momentum().
+  // The first form writes into `out`, whose vectors' storage the caller keeps across steps.
+  void gas_at(const coupling::ParticleState& s, coupling::FluidAtParticles& out);
   coupling::FluidAtParticles gas_at(const coupling::ParticleState& s);
   // Adds the impulses of the step; ProtocolError for an id that was not in the step's state.
   void add_momentum(const coupling::ExchangedMomentum& m);

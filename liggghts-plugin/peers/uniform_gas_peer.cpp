@@ -133,9 +133,16 @@ int main(int argc, char** argv) {
     gas->use_agreed(agreed);
     std::cout << "uniform_gas_peer: coupled: DEM step " << agreed.dem_time_step << " s, "
               << peer->dem_steps_per_coupling() << " DEM steps per coupling step" << std::endl;
+    // The messages of one step, kept so that every step reuses their storage.
+    pcdd::coupling::ParticleState state;
+    pcdd::coupling::FluidAtParticles fluid;
+    pcdd::coupling::ExchangedMomentum momentum;
     for (long step = 0; step < o.steps; ++step) {
-      peer->send(gas->gas_at(peer->receive_particle_state()));
-      gas->add_momentum(peer->receive_exchanged_momentum());
+      peer->receive(state);
+      gas->gas_at(state, fluid);
+      peer->send(fluid);
+      peer->receive(momentum);
+      gas->add_momentum(momentum);
       ++steps_done;
     }
     peer->finalize();

@@ -468,12 +468,24 @@ void FixCouplingPcdd::half_step(const std::vector<double>& force, std::vector<do
     const double m = particle_mass(i);
     const double d = 2.0 * radius[i];
     const double vp = kPi * d * d * d / 6.0;
-    const double* g = data_[i];
+    double* row = data_[i];
+    const double beta = row[kBeta];
+    // β, m and Δt/2 are constant over a coupling step: the factor (an expm1 and a division,
+    // the most expensive part of the step) is computed once and reused; the values are the
+    // ones analytic_drag_step(v, u, β, F_o, m, Δt/2) gives (the same arithmetic).
+    if (!(row[kPhiBeta] == beta && row[kPhiMass] == m && row[kPhiDt] == h)) {
+      row[kPhi] = analytic_drag_factor(beta, m, h);
+      row[kPhiBeta] = beta;
+      row[kPhiMass] = m;
+      row[kPhiDt] = h;
+    }
+    const double phi = row[kPhi];
     for (int k = 0; k < 3; ++k) {
-      const double f_other = force[3 * i + k] - vp * g[kGx + k];
-      const DragStep s = analytic_drag_step(velocity[3 * i + k], g[kUx + k], g[kBeta], f_other, m, h);
+      const double f_other = force[3 * i + k] - vp * row[kGx + k];
+      const DragStep s =
+          analytic_drag_step(velocity[3 * i + k], row[kUx + k], beta, f_other, m, h, phi);
       velocity[3 * i + k] = s.velocity;
-      data_[i][kIx + k] += s.drag_impulse;
+      row[kIx + k] += s.drag_impulse;
       total_impulse_[k] += s.drag_impulse;
     }
   }
@@ -484,7 +496,12 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
   const int* mask = atom->mask;
   double** v = atom->v;
   double** f = atom->f;
-  std::vector<double> v0(3 * nlocal), vel(3 * nlocal), force(3 * nlocal);
+  std::vector<double>& v0 = v0_;
+  std::vector<double>& vel = vel_;
+  std::vector<double>& force = force_;
+  v0.resize(3 * nlocal);
+  vel.resize(3 * nlocal);
+  force.resize(3 * nlocal);
   for (int i = 0; i < nlocal; ++i)
     for (int k = 0; k < 3; ++k) {
       v0[3 * i + k] = vel[3 * i + k] = v[i][k];
@@ -516,7 +533,8 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
   }
   if (!right_half) return;
   if (!have_interval_) exchange_state(vel);
-  std::vector<double> v_left = vel;
+  std::vector<double>& v_left = v_left_;
+  v_left = vel;  // copy assignment: the kept storage is reused
   half_step(force, vel);
   ++halves_done_;
   // The force of the next half kick: from setup it is the f initial_integrate uses; from
@@ -542,9 +560,15 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
   int missing = use_kernel_porosity_ && !eps && atom->nlocal > 0, any_missing = 0;
   MPI_Allreduce(&missing, &any_missing, 1, MPI_INT, MPI_MAX, world);
   if (any_missing) fail("keyword 'porosity': the fix has no per-atom values yet");
-  // This rank's particles of the group, in local order.
-  std::vector<int> local;
-  coupling::ParticleState s;
+  // This rank's particles of the group, in local order (into the kept buffers).
+  std::vector<int>& local = local_;
+  coupling::ParticleState& s = state_;
+  local.clear();
+  s.id.clear();
+  s.position.clear();
+  s.velocity.clear();
+  s.diameter.clear();
+  s.porosity.clear();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     local.push_back(i);
@@ -556,7 +580,7 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
     s.diameter.push_back(2.0 * atom->radius[i]);
     s.porosity.push_back(eps ? eps[i] : 1.0);
   }
-  coupling::FluidAtParticles fl;
+  coupling::FluidAtParticles& fl = fluid_;
   const std::string why = collective([&] {
     fl = cfd_->advance(s);
     check_reply(s, fl);
@@ -583,8 +607,11 @@ void FixCouplingPcdd::send_momentum() {
   // Every particle that got gas data this coupling step (local now, or removed during it).
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
-  coupling::ExchangedMomentum m;
-  std::vector<int> source;
+  coupling::ExchangedMomentum& m = momentum_;
+  std::vector<int>& source = momentum_source_;
+  m.id.clear();
+  m.impulse.clear();
+  source.clear();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
     m.id.push_back(atom->tag[i]);

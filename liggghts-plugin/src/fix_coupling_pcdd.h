@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "fix.h"
+#include "pcdd/coupling/exchange_data.hpp"
 
 namespace pcdd::liggghts {
 
@@ -73,11 +74,15 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // kick (kF*), kPending = what end_of_step sets. At the last step of a run: the forces F_o of
   // its post_force (kO*), and at its end_of_step the torque (kT*), position (kX*) and angular
   // velocity (kW*), kStored = 1 (with kV* = v_j: the state the forces belong to); these go to
-  // restart files, and kStored = 2 marks values read from one.
+  // restart files, and kStored = 2 marks values read from one. kPhi: the drag factor
+  // pcdd::analytic_drag_factor(β, m, Δt/2) of the particle, computed for the β, m and Δt/2 in
+  // kPhiBeta, kPhiMass, kPhiDt (recomputed when any of them differs: in practice once per
+  // particle and coupling step instead of in each of its 2n half steps; 0 = none yet).
   enum Column {
     kBeta, kUx, kUy, kUz, kGx, kGy, kGz, kIx, kIy, kIz, kHasData, kSourceRank,
     kVx, kVy, kVz, kFx, kFy, kFz, kPending,
-    kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kWx, kWy, kWz, kStored, kColumns
+    kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kWx, kWy, kWz, kStored,
+    kPhi, kPhiBeta, kPhiMass, kPhiDt, kColumns
   };
   enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
   enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
@@ -138,6 +143,13 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   double total_impulse_[3] = {0.0, 0.0, 0.0};  // this rank's share, all steps so far
 
   double** data_ = nullptr;
+  // Per-step buffers, members so that their storage is reused from step to step.
+  std::vector<double> v0_, vel_, force_, v_left_;  // drag_step: 3 per local atom
+  std::vector<int> local_;                         // exchange_state: local index per particle
+  coupling::ParticleState state_;                  // the state sent to the CFD side
+  coupling::FluidAtParticles fluid_;               // its reply
+  coupling::ExchangedMomentum momentum_;           // send_momentum: the step's impulses
+  std::vector<int> momentum_source_;               // and the rank that sent each state
   std::vector<std::int64_t> removed_tags_;  // particles deleted during the open coupling step,
   std::vector<double> removed_impulse_;     // their drag impulses (3 per particle)
   std::vector<int> removed_source_;         // and the ranks that sent their state

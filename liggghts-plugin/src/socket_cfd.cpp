@@ -30,26 +30,25 @@ int gatherv_layout(const std::vector<int>& counts, int per, std::vector<int>& n,
 MPI_Datatype mpi_type(const double*) { return MPI_DOUBLE; }
 MPI_Datatype mpi_type(const std::int64_t*) { return MPI_INT64_T; }
 
-// Gathers `per` values per atom from every rank to rank 0 (counts are atoms per rank).
+// Gathers `per` values per atom from every rank to rank 0 (counts are atoms per rank) into
+// `all` (kept by the caller; resized on rank 0 only).
 template <class T>
-std::vector<T> gather_to_root(const std::vector<T>& mine, int per, const std::vector<int>& counts,
-                              MPI_Comm world, int me) {
-  std::vector<int> n, displ;
+void gather_to_root(const std::vector<T>& mine, int per, const std::vector<int>& counts,
+                    MPI_Comm world, int me, std::vector<int>& n, std::vector<int>& displ,
+                    std::vector<T>& all) {
   const int total = gatherv_layout(counts, per, n, displ);
-  std::vector<T> all(me == 0 ? total : 0);
+  all.resize(me == 0 ? total : 0);
   MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), mpi_type(mine.data()), all.data(),
               n.data(), displ.data(), mpi_type(mine.data()), 0, world);
-  return all;
 }
 
-std::vector<double> scatter_from_root(const std::vector<double>& all, int per,
-                                      const std::vector<int>& counts, int mine, MPI_Comm world) {
-  std::vector<int> n, displ;
+void scatter_from_root(const std::vector<double>& all, int per, const std::vector<int>& counts,
+                       int mine, MPI_Comm world, std::vector<int>& n, std::vector<int>& displ,
+                       std::vector<double>& out) {
   gatherv_layout(counts, per, n, displ);
-  std::vector<double> out(static_cast<std::size_t>(mine) * per);
+  out.resize(static_cast<std::size_t>(mine) * per);
   MPI_Scatterv(all.data(), n.data(), displ.data(), MPI_DOUBLE, out.data(), mine * per,
                MPI_DOUBLE, 0, world);
-  return out;
 }
 
 std::vector<int> counts_on_root(int mine, MPI_Comm world, int nprocs) {
@@ -106,39 +105,51 @@ coupling::CouplingSettings SocketCfd::handshake(const coupling::CouplingSettings
 
 coupling::FluidAtParticles SocketCfd::advance(const coupling::ParticleState& local) {
   const int mine = static_cast<int>(local.size());
-  std::vector<int> counts = counts_on_root(mine, world_, nprocs_);
+  std::vector<int>& counts = counts_;
+  counts = counts_on_root(mine, world_, nprocs_);
   MPI_Bcast(counts.data(), nprocs_, MPI_INT, 0, world_);
-  coupling::ParticleState s;
-  s.id = gather_to_root(local.id, 1, counts, world_, me_);
-  s.position = gather_to_root(local.position, 3, counts, world_, me_);
-  s.velocity = gather_to_root(local.velocity, 3, counts, world_, me_);
-  s.diameter = gather_to_root(local.diameter, 1, counts, world_, me_);
-  s.porosity = gather_to_root(local.porosity, 1, counts, world_, me_);
+  coupling::ParticleState& s = state_;
+  gather_to_root(local.id, 1, counts, world_, me_, n_, displ_, s.id);
+  gather_to_root(local.position, 3, counts, world_, me_, n_, displ_, s.position);
+  gather_to_root(local.velocity, 3, counts, world_, me_, n_, displ_, s.velocity);
+  gather_to_root(local.diameter, 1, counts, world_, me_, n_, displ_, s.diameter);
+  gather_to_root(local.porosity, 1, counts, world_, me_, n_, displ_, s.porosity);
 
   // Rank 0: send, receive, and put the reply in the order the particles were gathered.
-  std::vector<double> beta, u, grad;
+  std::vector<double>& beta = beta_;
+  std::vector<double>& u = u_;
+  std::vector<double>& grad = grad_;
   bool ok = true;
   std::string why;
   if (me_ == 0) {
     try {
       participant_->send(s);
-      const coupling::FluidAtParticles fl = participant_->receive_fluid_at_particles();
-      std::unordered_map<std::int64_t, std::size_t> where;
-      for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
+      coupling::FluidAtParticles& fl = fluid_;
+      participant_->receive(fl);
       const std::size_t n = s.size();
-      beta.resize(n);
-      u.resize(3 * n);
-      grad.resize(3 * n);
-      for (std::size_t j = 0; j < n; ++j) {
-        const auto it = where.find(s.id[j]);
-        if (it == where.end())
-          throw coupling::ProtocolError("the peer sent no gas data for particle id " +
-                                        std::to_string(s.id[j]));
-        const std::size_t q = it->second;
-        beta[j] = fl.beta[q];
-        for (int k = 0; k < 3; ++k) {
-          u[3 * j + k] = fl.gas_velocity[3 * q + k];
-          grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
+      if (fl.size() == n && fl.id == s.id) {
+        // The usual reply: the particles in the order sent (no id lookup needed).
+        beta = fl.beta;
+        u = fl.gas_velocity;
+        grad = fl.pressure_gradient;
+      } else {
+        std::unordered_map<std::int64_t, std::size_t>& where = where_;
+        where.clear();
+        for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
+        beta.resize(n);
+        u.resize(3 * n);
+        grad.resize(3 * n);
+        for (std::size_t j = 0; j < n; ++j) {
+          const auto it = where.find(s.id[j]);
+          if (it == where.end())
+            throw coupling::ProtocolError("the peer sent no gas data for particle id " +
+                                          std::to_string(s.id[j]));
+          const std::size_t q = it->second;
+          beta[j] = fl.beta[q];
+          for (int k = 0; k < 3; ++k) {
+            u[3 * j + k] = fl.gas_velocity[3 * q + k];
+            grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
+          }
         }
       }
     } catch (const coupling::CouplingError& e) {
@@ -150,19 +161,22 @@ coupling::FluidAtParticles SocketCfd::advance(const coupling::ParticleState& loc
     }
   }
   agree(ok, why);
+  // The reply is returned by value (the CfdInProcess interface): these are its only
+  // allocations per step on this side.
   coupling::FluidAtParticles out;
   out.id = local.id;
-  out.beta = scatter_from_root(beta, 1, counts, mine, world_);
-  out.gas_velocity = scatter_from_root(u, 3, counts, mine, world_);
-  out.pressure_gradient = scatter_from_root(grad, 3, counts, mine, world_);
+  scatter_from_root(beta, 1, counts, mine, world_, n_, displ_, out.beta);
+  scatter_from_root(u, 3, counts, mine, world_, n_, displ_, out.gas_velocity);
+  scatter_from_root(grad, 3, counts, mine, world_, n_, displ_, out.pressure_gradient);
   return out;
 }
 
 void SocketCfd::exchanged(const coupling::ExchangedMomentum& local) {
-  const std::vector<int> counts = counts_on_root(static_cast<int>(local.size()), world_, nprocs_);
-  coupling::ExchangedMomentum m;
-  m.id = gather_to_root(local.id, 1, counts, world_, me_);
-  m.impulse = gather_to_root(local.impulse, 3, counts, world_, me_);
+  std::vector<int>& counts = counts_;
+  counts = counts_on_root(static_cast<int>(local.size()), world_, nprocs_);
+  coupling::ExchangedMomentum& m = momentum_;
+  gather_to_root(local.id, 1, counts, world_, me_, n_, displ_, m.id);
+  gather_to_root(local.impulse, 3, counts, world_, me_, n_, displ_, m.impulse);
   bool ok = true;
   std::string why;
   if (me_ == 0) {

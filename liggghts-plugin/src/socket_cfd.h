@@ -11,7 +11,10 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
+#include "pcdd/coupling/exchange_data.hpp"
 #include "pcdd/coupling/socket_transport.hpp"
 #include "pcdd_liggghts/in_process.hpp"
 
@@ -43,6 +46,13 @@ class SocketCfd final : public CfdInProcess {
   coupling::SocketOptions options_;
   FILE* screen_;
   std::unique_ptr<coupling::Participant> participant_;  // rank 0 only
+  // Per-step buffers, kept so that each coupling step reuses their storage.
+  std::vector<int> counts_, n_, displ_;  // particles per rank, gather/scatter layout
+  coupling::ParticleState state_;         // rank 0: every rank's particles, gathered
+  coupling::FluidAtParticles fluid_;      // rank 0: the peer's reply
+  std::vector<double> beta_, u_, grad_;   // rank 0: the reply in gathered order
+  std::unordered_map<std::int64_t, std::size_t> where_;  // rank 0: id -> index in the reply
+  coupling::ExchangedMomentum momentum_;  // rank 0: the impulses, gathered
 };
 
 }  // namespace pcdd::liggghts

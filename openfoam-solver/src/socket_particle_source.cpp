@@ -88,7 +88,8 @@ void SocketParticleSource::receive_state() {
   if (replication_.master) {
     try {
       if (!peer_) connect_and_handshake();
-      const coupling::ParticleState s = peer_->receive_particle_state();
+      coupling::ParticleState& s = state_;
+      peer_->receive(s);
       const std::size_t n = s.size();
       ids_.assign(s.id.begin(), s.id.end());
       // id -> index, also used by receive() to match the reply; a second id is an error.
@@ -166,7 +167,8 @@ void SocketParticleSource::receive(const GasAtParticles& gas) {
           f.pressure_gradient[3 * i + k] = gas.grad_p[i][k];
         }
       peer_->send(f);
-      const coupling::ExchangedMomentum m = peer_->receive_exchanged_momentum();
+      coupling::ExchangedMomentum& m = momentum_;
+      peer_->receive(m);
       const std::unordered_map<std::int64_t, std::size_t>& index = index_;  // of receive_state()
       // A particle missing from the reply (deleted on the DEM side) received nothing.
       packed.assign(3 * n, 0.0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "pcdd/analytic_drag_step.hpp"
 
@@ -52,4 +53,21 @@ TEST(AnalyticDragStep, ImpulseBalancesMomentumChange) {
   }
   // particle momentum change = drag impulse received + other forces; gas gets −drag.
   EXPECT_NEAR(m * v - p0, -p_gas + fo_total, 1e-12 * std::abs(m * v - p0));
+}
+
+// The factor cached once per coupling step (fix coupling/pcdd) must not change a bit of the
+// step: bitwise restarts and socket-vs-in-process equality rely on it. Over 13 decades of
+// Δt/τ, including the β → 0 branch, and both signs of slip and other force.
+TEST(AnalyticDragStep, CachedFactorGivesBitwiseTheSameStep) {
+  const double m = 7.6e-11, dt = 2.5e-7;
+  for (double beta : {0.0, 1e-300, 1e-15, 3.1e-12, 8.7e-9, 2.2e-7, 5e-6, 1e-3}) {
+    const double phi = pcdd::analytic_drag_factor(beta, m, dt);
+    for (double v : {-0.3, 0.0, 1.7})
+      for (double fo : {-7.4e-10, 0.0, 2.1e-9}) {
+        const pcdd::DragStep a = pcdd::analytic_drag_step(v, 1.2, beta, fo, m, dt);
+        const pcdd::DragStep b = pcdd::analytic_drag_step(v, 1.2, beta, fo, m, dt, phi);
+        EXPECT_EQ(std::memcmp(&a.velocity, &b.velocity, sizeof(double)), 0) << beta << " " << v;
+        EXPECT_EQ(std::memcmp(&a.drag_impulse, &b.drag_impulse, sizeof(double)), 0);
+      }
+  }
 }

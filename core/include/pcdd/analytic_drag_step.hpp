@@ -19,22 +19,41 @@ struct DragStep {
 inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
                                    double mass, double dt);
 
+// The same step in two parts, for a caller that makes many steps with the same β, mass and Δt
+// (a DEM particle over one coupling step): the factor φ = (1 − e^(−βΔt/m)) / (βΔt/m) depends
+// on those three only (one expm1 and a division), the rest is a few products. The split is
+// the same arithmetic on the same inputs, so
+//     analytic_drag_step(v, u, β, F_o, m, Δt, analytic_drag_factor(β, m, Δt))
+// is bitwise analytic_drag_step(v, u, β, F_o, m, Δt).
+inline double analytic_drag_factor(double beta, double mass, double dt);
+inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
+                                   double mass, double dt, double factor);
+
 }  // namespace pcdd
 
 #include <cmath>
 
 namespace pcdd {
 
-inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
-                                   double mass, double dt) {
+inline double analytic_drag_factor(double beta, double mass, double dt) {
   const double x = beta * dt / mass;  // Δt / τ
   // 1 − e^(−x) and (1 − e^(−x))/x, both exact as x → 0.
   const double one_minus_e = -std::expm1(-x);
-  const double phi = x > 1e-300 ? one_minus_e / x : 1.0;
+  return x > 1e-300 ? one_minus_e / x : 1.0;
+}
+
+inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
+                                   double mass, double dt, double phi) {
   // v_new − v = (v_∞ − v)(1 − e^−x) = [β(u − v) + F_o] Δt/m · φ
   const double dv = (beta * (u - v) + other_force) * dt / mass * phi;
   const double v_new = v + dv;
   return {v_new, mass * dv - other_force * dt};
+}
+
+inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
+                                   double mass, double dt) {
+  return analytic_drag_step(v, u, beta, other_force, mass, dt,
+                            analytic_drag_factor(beta, mass, dt));
 }
 
 }  // namespace pcdd

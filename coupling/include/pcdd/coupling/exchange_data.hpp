@@ -5,6 +5,7 @@
 //                                 velocity u and pressure gradient ∇p at the particle
 //   DEM → CFD  ExchangedMomentum  per particle: the drag impulse the particle actually got
 //                                 over the n DEM steps (the gas receives its negative)
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,20 @@ struct ExchangedMomentum {
 
 // Encoding checks that every array has the length its particle count implies; decoding
 // checks the same of what arrived (ProtocolError naming the array otherwise).
+//
+// The forms with an output argument write into storage the caller keeps from one coupling
+// step to the next: `encode(x, out)` replaces the bytes of `out`, `decode(payload, n, out)`
+// resizes the vectors of `out` to what arrived. Their capacity is kept, so a step with as
+// many particles as the last allocates nothing (a fresh vector per message and per array
+// cost most of the coupled run's page faults). On a throw the contents of `out` are
+// unspecified. The by-value forms return the same values.
+void encode(const ParticleState& s, std::vector<std::uint8_t>& out);
+void encode(const FluidAtParticles& f, std::vector<std::uint8_t>& out);
+void encode(const ExchangedMomentum& m, std::vector<std::uint8_t>& out);
+void decode(const std::uint8_t* payload, std::size_t size, ParticleState& out);
+void decode(const std::uint8_t* payload, std::size_t size, FluidAtParticles& out);
+void decode(const std::uint8_t* payload, std::size_t size, ExchangedMomentum& out);
+
 std::vector<std::uint8_t> encode(const ParticleState& s);
 std::vector<std::uint8_t> encode(const FluidAtParticles& f);
 std::vector<std::uint8_t> encode(const ExchangedMomentum& m);

@@ -37,6 +37,8 @@ struct FrameHeader {
 
 // Header bytes for a payload of the given size.
 std::vector<std::uint8_t> encode_frame_header(MessageType type, std::uint64_t payload_size);
+// The same bytes written to out[0 .. kFrameHeaderSize) (no allocation: once per frame sent).
+void write_frame_header(MessageType type, std::uint64_t payload_size, std::uint8_t* out);
 // Checks magic, version, type and length; throws ProtocolError naming the bad field.
 FrameHeader decode_frame_header(const std::uint8_t* bytes);
 

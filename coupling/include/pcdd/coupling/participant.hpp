@@ -3,7 +3,7 @@
 //
 //   Participant p(settings, transport);   // configure
 //   p.handshake();                        // agree on version, units, steps, layout, models
-//   loop: p.send(...) / p.receive_...()   // exchange, once per coupling step
+//   loop: p.send(...) / p.receive(...)    // exchange, once per coupling step
 //   p.finalize();                         // orderly goodbye both ways
 //
 // Calls out of order throw std::logic_error (a programming error, not a peer fault). A peer
@@ -11,6 +11,7 @@
 // If this side fails, abort(why) tells the peer before it goes, so the peer stops too.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pcdd/coupling/coupling_settings.hpp"
 #include "pcdd/coupling/exchange_data.hpp"
@@ -29,9 +30,18 @@ class Participant {
   const CouplingSettings& settings() const;
   int dem_steps_per_coupling() const;
 
+  // Messages are encoded into a buffer kept here, and received into a Frame kept here.
   void send(const ParticleState& s);
   void send(const FluidAtParticles& f);
   void send(const ExchangedMomentum& m);
+  // Receive into the caller's struct: its vectors are resized to what arrived, their capacity
+  // kept, so a caller that keeps the struct across coupling steps allocates nothing for a step
+  // with as many particles as the last. Same checks as decode (ProtocolError naming the
+  // array); on a throw `out` is unspecified.
+  void receive(ParticleState& out);
+  void receive(FluidAtParticles& out);
+  void receive(ExchangedMomentum& out);
+  // The same, into a new struct.
   ParticleState receive_particle_state();
   FluidAtParticles receive_fluid_at_particles();
   ExchangedMomentum receive_exchanged_momentum();
@@ -43,9 +53,12 @@ class Participant {
  private:
   enum class State { configured, coupled, finalized };
   void require(State s, const char* call) const;
-  Frame receive_expected(MessageType type);
+  // Receives the next frame into frame_; CouplingError for an error report or another type.
+  const Frame& receive_expected(MessageType type);
   CouplingSettings settings_;
   std::unique_ptr<Transport> transport_;
+  Frame frame_{MessageType::error, {}};  // the receive buffer, reused by every receive
+  std::vector<std::uint8_t> encoded_;     // the send buffer, reused by every send
   State state_ = State::configured;
 };
 

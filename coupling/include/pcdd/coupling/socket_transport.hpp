@@ -8,6 +8,8 @@
 
 #include "pcdd/coupling/transport.hpp"
 
+struct iovec;
+
 namespace pcdd::coupling {
 
 struct SocketOptions {
@@ -25,13 +27,18 @@ class SocketTransport final : public Transport {
   SocketTransport(const SocketTransport&) = delete;
   SocketTransport& operator=(const SocketTransport&) = delete;
 
+  // Header and payload go out together in one sendmsg (gather I/O, nothing copied): one
+  // system call per frame instead of two, and with TCP_NODELAY no 16-byte segment of its own
+  // for the header. receive(Frame&) reads into the caller's Frame (payload capacity kept).
   void send(MessageType type, const std::vector<std::uint8_t>& payload) override;
-  Frame receive() override;
+  void receive(Frame& into) override;
+  using Transport::receive;
   void close() override;
   const std::string& peer() const { return peer_; }
 
  private:
-  void write_all(const std::uint8_t* data, std::size_t n);
+  // Writes the `count` buffers of `iov` completely (the array is advanced in place).
+  void write_all(struct iovec* iov, int count);
   void read_all(std::uint8_t* data, std::size_t n, bool frame_start);
   int fd_;
   SocketOptions options_;

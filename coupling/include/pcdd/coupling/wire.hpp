@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pcdd/coupling/coupling_error.hpp"
@@ -13,6 +14,15 @@ namespace pcdd::coupling {
 
 class WireWriter {
  public:
+  // Writes into a buffer of its own (take() hands it over).
+  WireWriter() : buf_(&own_) {}
+  // Writes into `into`, cleared first: a buffer the caller keeps from message to message,
+  // so its capacity is reused and a message of the same size allocates nothing.
+  explicit WireWriter(std::vector<std::uint8_t>& into) : buf_(&into) { buf_->clear(); }
+  WireWriter(const WireWriter&) = delete;
+  WireWriter& operator=(const WireWriter&) = delete;
+  // Room for `n` bytes in total, so that the appends below do not grow the buffer piecewise.
+  void reserve(std::size_t n) { buf_->reserve(n); }
   void u16(std::uint16_t v) { put(&v, sizeof v); }
   void u32(std::uint32_t v) { put(&v, sizeof v); }
   void u64(std::uint64_t v) { put(&v, sizeof v); }
@@ -30,15 +40,20 @@ class WireWriter {
     u64(a.size());
     put(a.data(), a.size() * sizeof(std::int64_t));
   }
-  const std::vector<std::uint8_t>& bytes() const { return buf_; }
-  std::vector<std::uint8_t> take() { return std::move(buf_); }
+  // Bytes of an array of n elements of `element_size` bytes (its length prefix included).
+  static constexpr std::size_t array_bytes(std::size_t n, std::size_t element_size) {
+    return sizeof(std::uint64_t) + n * element_size;
+  }
+  const std::vector<std::uint8_t>& bytes() const { return *buf_; }
+  std::vector<std::uint8_t> take() { return std::move(*buf_); }
 
  private:
   void put(const void* p, std::size_t n) {
     const auto* b = static_cast<const std::uint8_t*>(p);
-    buf_.insert(buf_.end(), b, b + n);
+    buf_->insert(buf_->end(), b, b + n);  // no reallocation within the reserved capacity
   }
-  std::vector<std::uint8_t> buf_;
+  std::vector<std::uint8_t> own_;
+  std::vector<std::uint8_t>* buf_;
 };
 
 class WireReader {
@@ -58,6 +73,10 @@ class WireReader {
   }
   std::vector<double> f64_array() { return array<double>(); }
   std::vector<std::int64_t> i64_array() { return array<std::int64_t>(); }
+  // The same into a vector the caller keeps: resized to the array's length (its capacity
+  // is kept, so a message of the same size allocates nothing).
+  void f64_array(std::vector<double>& out) { array_into(out); }
+  void i64_array(std::vector<std::int64_t>& out) { array_into(out); }
   // The whole payload must be consumed: trailing bytes mean the peer speaks another layout.
   void expect_end() const {
     if (left_ != 0)
@@ -76,11 +95,16 @@ class WireReader {
   }
   template <class T>
   std::vector<T> array() {
+    std::vector<T> a;
+    array_into(a);
+    return a;
+  }
+  template <class T>
+  void array_into(std::vector<T>& a) {
     const std::uint64_t n = count(sizeof(T));
-    std::vector<T> a(n);
+    a.resize(n);
     if (n) std::memcpy(a.data(), p_, n * sizeof(T));
     advance(n * sizeof(T));
-    return a;
   }
   // A length prefix, checked against the bytes left before anything is allocated.
   std::uint64_t count(std::size_t element_size) {

@@ -89,6 +89,8 @@ class SocketParticleSource final : public ParticleSource {
   std::vector<double> packed_state_;    // broadcast of the state: n, then 8 values per particle
   std::vector<double> packed_impulse_;  // broadcast of the impulses: 3 per particle
   coupling::FluidAtParticles fluid_;    // the message to the DEM side (master)
+  coupling::ParticleState state_;       // the message from the DEM side (master)
+  coupling::ExchangedMomentum momentum_;  // its impulses at the end of the step (master)
 };
 
 }  // namespace foam
