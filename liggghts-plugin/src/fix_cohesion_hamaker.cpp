@@ -344,7 +344,12 @@ void FixCohesionHamaker::pre_force(int) {
         const HamakerParameters& law = row[type[j]];
         if (law.hamaker_constant == 0.0) continue;
         const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        // Most listed pairs are beyond the cut-off: reject those on r² (no square root), with
+        // a margin far above rounding so that every pair the exact test below keeps gets there.
+        const double reach = radius[i] + radius[j] + cut_gap;
+        if (r2 > reach * reach * (1.0 + 1e-9)) continue;
+        const double r = std::sqrt(r2);
         const double gap = r - radius[i] - radius[j];
         if (gap >= cut_gap || r == 0.0) continue;
         const double force =
