@@ -14,8 +14,8 @@ kernel porosity, Hamaker cohesion, re-feed, time steps) is the tutorial's. Check
 and between np 2+2 and np 1+1: the time-averaged outputs (mean kernel porosity of the bed, mean
 particle vertical velocity, outlet solid flux) agree within their noise. The noise is measured,
 not assumed: a third np 1+1 run of the same case perturbed at round-off level (the gas pressure
-solver's tolerance 1e-10 -> 1e-11, the kind of perturbation a decomposition makes: the parallel
-DIC/PCG takes another path) shows how far two runs that should agree drift apart. The noise of an output is the larger of that drift and the smallest change the
+solver's tolerance tightened tenfold, e.g. 1e-8 -> 1e-9, the kind of perturbation a decomposition
+makes: the parallel DIC/PCG takes another path) shows how far two runs that should agree drift apart. The noise of an output is the larger of that drift and the smallest change the
 output can show (1e-12 relative for the means, one particle's mass for the flux); np 2+2 must
 lie within 3 times that noise of np 1+1.
 
@@ -91,8 +91,15 @@ def make_case(name, p_tolerance=None):
     if n != 1 or m != 1:
         fail(f"{control}: no endTime / writeInterval entry")
     open(control, "w").write(text)
-    if p_tolerance:
-        edit(os.path.join(case, "system", "fvSolution"), "tolerance 1e-10;", f"tolerance {p_tolerance};")
+    if p_tolerance:  # a factor on the tutorial's own p tolerance
+        solution = os.path.join(case, "system", "fvSolution")
+        text = open(solution).read()
+        found = re.search(r"(?m)^\s*p\s*\{[^}]*\btolerance\s+([0-9.eE+-]+);", text)
+        if not found:
+            fail(f"{solution}: no p solver tolerance")
+        old = float(found.group(1))
+        text = text[:found.start(1)] + repr(old * p_tolerance) + text[found.end(1):]
+        open(solution, "w").write(text)
     inp = os.path.join(case, "in.microRiser")
     edit(inp, "outlet 39.9e-3", "outlet 9.9e-3")
     edit(inp, "thermo          2000", f"thermo          {THERMO}")
@@ -218,7 +225,7 @@ def check_run(name, case, nprocs):
 def main():
     os.makedirs(WORK, exist_ok=True)
     runs = {}
-    for name, nprocs, tol in (("np1", 1, None), ("np2", 2, None), ("np1_perturbed", 1, "1e-11")):
+    for name, nprocs, tol in (("np1", 1, None), ("np2", 2, None), ("np1_perturbed", 1, 0.1)):
         case = make_case(name, tol)
         wall = coupled_run(case, nprocs)
         print(f"{name}: {NSTEPS} DEM steps, {N} particles, {nprocs}+{nprocs} ranks: {wall:.1f} s wall")
