@@ -10,6 +10,8 @@ Variants (same 8230-particle fill, same DEM steps, same contact model, walls, gr
   E  D + fix coupling/pcdd to uniform_gas_peer (mesh-free gas at 1.7 m/s: the exchange alone)
   F  D + fix coupling/pcdd to pcddFoam (the tutorial's gas case): the coupled riser
   G  pcddFoam alone with `particleSource { type none; }` (the gas solve without particles)
+  H  F in one program: pcddFoam runs this DEM input itself (`particleSource { type inProcess; }`,
+     fix coupling/pcdd transport inprocess); its CPU is both sides together
 The split, by difference of CPU times (user + system of each program, from the OS) and with
 LIGGGHTS' own Pair/Neigh/Comm/Output/Other breakdown of its loop time and pcddFoam's
 ExecutionTime: cohesion = B - A, porosity = C - B, feed = D - C, DEM-side exchange = E - D,
@@ -42,6 +44,8 @@ VARIANTS = {
     "E": ("D + coupling to uniform_gas_peer", dict(cohesion=1, porosity=1, feed=1, couple=1)),
     "F": ("D + coupling to pcddFoam = the coupled riser", dict(cohesion=1, porosity=1, feed=1, couple=1)),
     "G": ("pcddFoam alone, no particles", None),
+    "H": ("F in one program (transport inprocess)",
+          dict(cohesion=1, porosity=1, feed=1, couple=1, inprocess=1)),
 }
 
 
@@ -73,6 +77,23 @@ def liggghts_timers(log):
     builds = re.findall(r"Neighbor list builds = (\d+)", text)
     t["builds"] = int(builds[-1]) if builds else 0
     return t
+
+
+def in_process_source(case, data, nsteps, switches):
+    """pcddFoam's particleSource → inProcess, running the bench's DEM input (copied into the
+    case with the particle file, so that the dictionary holds plain words)."""
+    shutil.copy(SCRIPT, os.path.join(case, "in.dem"))
+    shutil.copy(data, os.path.join(case, "riser.data"))
+    props = os.path.join(case, "constant", "pcddProperties")
+    text = open(props).read()
+    variables = dict(data="riser.data", nsteps=nsteps, **switches)
+    block = ("particleSource\n{\n    type            inProcess;\n    demInput        \"in.dem\";\n"
+             "    demLog          \"log.liggghts\";\n    demScreen       none;\n    demVariables\n    {\n"
+             + "".join(f"        {k} {v};\n" for k, v in variables.items()) + "    }\n}")
+    new = re.sub(r"particleSource\s*\{[^}]*\}", lambda _: block, text)
+    if new == text:
+        raise SystemExit(f"{props}: no particleSource block to replace")
+    open(props, "w").write(new)
 
 
 def foam_case(work, name, source_none=False, nsteps=0):
@@ -128,6 +149,19 @@ def run_variant(key, a, exe, work, data, rep):
         res.update(foam_times(os.path.join(case, "log.pcddFoam")))
         return res
     sw = dict(VARIANTS[key][1])
+    if key == "H":
+        case = foam_case(work, f"{key}_{rep}_case", nsteps=nsteps)
+        in_process_source(case, data, nsteps, sw)
+        with open(os.path.join(case, "log.pcddFoam"), "w") as log:
+            t0 = time.time()
+            foam = subprocess.Popen([exe["foam"]], cwd=case, stdout=log, stderr=subprocess.STDOUT)
+            rc, res["dem_cpu"] = wait_rusage(foam, 1800)  # both sides: one process
+        res["wall"] = time.time() - t0
+        if rc != 0:
+            raise SystemExit(f"variant H: pcddFoam (inProcess) exited with {rc}: {case}/log.pcddFoam")
+        res.update(liggghts_timers(os.path.join(case, "log.liggghts")))
+        res.update(foam_times(os.path.join(case, "log.pcddFoam")))
+        return res
     peer = None
     endpoint = "none"
     if key == "E":
