@@ -37,6 +37,48 @@ double agree_step(const char* field, double a, double b) {
   return a;
 }
 
+// The side's name in a message, from its role.
+std::string side(const std::string& role) {
+  return role == "dem" ? "the DEM side" : role == "cfd" ? "the gas (CFD) side" : "'" + role + "'";
+}
+
+// A time for a person to read: 12 significant digits resolve half a DEM step (~1e-7 s) up to
+// t ~ 1e4 s, and hide the round-off of the gas side's accumulated clock (1e-17 s at 1 ms).
+std::string show_time(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// Both start times known: they must be the same coupling-step boundary. The message names both
+// times and says how to resume both from one of them (doc/restart.md).
+double agree_start_time(const CouplingSettings& mine, const CouplingSettings& theirs,
+                        double dem_time_step) {
+  const double a = mine.start_time, b = theirs.start_time;
+  if (std::isnan(a)) return b;
+  if (std::isnan(b)) return a;
+  if (!std::isfinite(a) || !std::isfinite(b))
+    throw CouplingError("coupling settings: the start time must be finite (this side " + show(a) +
+                        " s, the peer " + show(b) + " s)");
+  if (std::abs(a - b) < 0.5 * dem_time_step) return a;
+  const bool dem_mine = mine.role == "dem";
+  const double t_dem = dem_mine ? a : b, t_cfd = dem_mine ? b : a;
+  const std::string why =
+      "; the two sides start from different times (they differ by " + show_time(std::abs(a - b)) +
+      " s, half a DEM step is " + show_time(0.5 * dem_time_step) +
+      " s), which would couple states that do not belong together. Resume both from the same "
+      "coupling step: start the gas side from time " + show_time(t_dem) +
+      " s (the DEM side's: startFrom startTime; startTime " + show_time(t_dem) +
+      "; in controlDict, a time written by the run that wrote the DEM restart file), or start "
+      "the DEM side from a restart file written at t = " + show_time(t_cfd) +
+      " s (the DEM time is step number x DEM step; reset_timestep sets the step of a DEM run "
+      "that does not start at step 0)";
+  throw HandshakeMismatch("start_time",
+                          "start time " + show_time(a) + " s (" + side(mine.role) + ")",
+                          "start time " + show_time(b) + " s (" + side(theirs.role) + ")" + why);
+}
+
 }  // namespace
 
 std::vector<std::string> default_particle_fields() {
@@ -53,6 +95,7 @@ std::vector<std::uint8_t> encode_settings(const CouplingSettings& s) {
   for (const auto& f : s.particle_fields) w.str(f);
   w.str(s.drag_law);
   w.str(s.porosity_source);
+  w.f64(s.start_time);  // protocol version 2
   return w.take();
 }
 
@@ -69,6 +112,7 @@ CouplingSettings decode_settings(const std::vector<std::uint8_t>& payload) {
   for (std::uint64_t i = 0; i < n; ++i) s.particle_fields.push_back(r.str());
   s.drag_law = r.str();
   s.porosity_source = r.str();
+  s.start_time = r.f64();
   r.expect_end();
   return s;
 }
@@ -96,6 +140,8 @@ CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSett
     throw CouplingError("coupling settings: porosity_source must be 'kernel' or 'cell', got '" +
                         a.porosity_source + "'");
   dem_steps_per_coupling(a.cfd_time_step, a.dem_time_step);  // throws if not an integer ratio
+  // Last: the tolerance needs the agreed DEM step, and a wrong step is the clearer message.
+  a.start_time = agree_start_time(mine, theirs, a.dem_time_step);
   return a;
 }
 

@@ -312,6 +312,9 @@ void FixCouplingPcdd::handshake() {
   coupling::CouplingSettings mine;
   mine.role = "dem";
   mine.dem_time_step = update->dt;
+  // The DEM clock as step number x step: LIGGGHTS 3.8's own time (thermo `time`) starts again
+  // at 0 after read_restart, the step number is kept by the restart file (doc/restart.md).
+  mine.start_time = static_cast<double>(update->ntimestep) * update->dt;
   mine.drag_law = drag_law_;
   mine.porosity_source = porosity_source_;
   coupling::CouplingSettings agreed;

@@ -122,6 +122,9 @@ if (inProcessSource)
     }
     pcdd::foam::InProcessSettings s;
     s.cfd_time_step = runTime.deltaTValue();
+    // The start time (the exact uniform/time value of a resumed run): the handshake stops
+    // both sides if the DEM input starts from another time (doc/restart.md).
+    s.start_time = runTime.value();
     s.drag_law = drag.name();
     s.porosity_source = drag.kernelPorosity() ? "kernel" : "cell";
     inProcess = new pcdd::foam::InProcessParticleSource

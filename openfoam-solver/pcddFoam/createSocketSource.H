@@ -50,6 +50,9 @@
     s.connect_timeout = timeout("connectTimeout", 30);
     s.read_timeout = timeout("readTimeout", 60);
     s.cfd_time_step = runTime.deltaTValue();
+    // The start time (the exact uniform/time value of a resumed run): the handshake stops
+    // both sides if the DEM side starts from another time (doc/restart.md).
+    s.start_time = runTime.value();
     s.drag_law = drag.name();
     s.porosity_source = drag.kernelPorosity() ? "kernel" : "cell";
 

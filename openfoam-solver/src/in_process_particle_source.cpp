@@ -61,6 +61,7 @@ coupling::CouplingSettings InProcessParticleSource::handshake(
   coupling::CouplingSettings mine;
   mine.role = "cfd";
   mine.cfd_time_step = settings_.cfd_time_step;
+  mine.start_time = settings_.start_time;
   mine.drag_law = settings_.drag_law;
   mine.porosity_source = settings_.porosity_source;
   // The same settings on every rank: a mismatch throws on every rank.

@@ -35,3 +35,16 @@ add_test(NAME restart.missing_alpha
 set_tests_properties(restart.missing_alpha PROPERTIES
   ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
   LABELS restart TIMEOUT 120)
+# A resume from different times (the DEM from its restart at 1 ms, the gas from 0/ or from
+# 0.5 ms) stops both sides at the handshake with the start-time mismatch naming both times, in
+# < 10 s; the same resume from 1 ms on both sides couples (doc/restart.md).
+foreach(transport socket inprocess)
+  add_test(NAME restart.start_time_${transport}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/start_time_check.py ${transport}
+            ${CMAKE_CURRENT_SOURCE_DIR}/case ${CMAKE_CURRENT_SOURCE_DIR}/in.restart_dem
+            ${CMAKE_CURRENT_BINARY_DIR}/work/start_time_${transport}
+            $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts>)
+  set_tests_properties(restart.start_time_${transport} PROPERTIES
+    ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH}"
+    LABELS restart TIMEOUT 180)
+endforeach()

@@ -158,10 +158,10 @@ def run_leg_inprocess(case, tag, end_time, dem_vars):
         foam.kill()
         frc = "killed"
     screen_file = os.path.join(case, f"log.liggghts.{tag}.screen")
-    screen = open(screen_file).read() if os.path.exists(screen_file) else ""
+    screen = open(screen_file, errors="replace").read() if os.path.exists(screen_file) else ""
     if frc != 0:
         print(screen[-3000:])
-        print(open(foam_log.name).read()[-3000:])
+        print(open(foam_log.name, errors="replace").read()[-3000:])
         fail(f"{tag}: pcddFoam (inProcess) exited with {frc}")
     return screen
 
@@ -184,7 +184,7 @@ def run_leg(case, tag, end_time, dem_vars):
         time.sleep(0.05)
     if not os.path.exists(endpoint_file):
         foam.wait()
-        print(open(foam_log.name).read()[-3000:])
+        print(open(foam_log.name, errors="replace").read()[-3000:])
         fail(f"{tag}: pcddFoam wrote no coupling.endpoint")
     endpoint = open(endpoint_file).read().strip()
     args = ["timeout", "120", LMP, "-in", os.path.basename(DEM_INPUT), "-log", f"log.liggghts.{tag}",
@@ -192,7 +192,7 @@ def run_leg(case, tag, end_time, dem_vars):
     for k, v in dem_variables(dem_vars).items():
         args += ["-var", k, str(v)]
     dem = subprocess.run(args, cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         text=True, timeout=150)
+                         text=True, errors="replace", timeout=150)
     open(os.path.join(case, f"log.liggghts.{tag}.screen"), "w").write(dem.stdout)
     try:
         frc = foam.wait(timeout=30)
@@ -201,7 +201,7 @@ def run_leg(case, tag, end_time, dem_vars):
         frc = "killed"
     if dem.returncode != 0 or frc != 0:
         print(dem.stdout[-3000:])
-        print(open(foam_log.name).read()[-3000:])
+        print(open(foam_log.name, errors="replace").read()[-3000:])
         fail(f"{tag}: pcdd-liggghts exited with {dem.returncode}, pcddFoam with {frc}")
     return dem.stdout
 
@@ -340,4 +340,5 @@ def main():
     print("PASS: the resumed run is bitwise the uninterrupted one")
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -53,7 +53,8 @@ class CfdInProcess {
   virtual ~CfdInProcess() = default;
   // Handshake: the DEM's settings (role "dem") in, the agreed settings out (the rules of
   // pcdd::coupling::agree_settings). Called once, before the first advance(). The fix checks the
-  // result against its own settings by the same rules (the role field is ignored).
+  // result against its own settings by the same rules (the role field is ignored). The DEM's
+  // start_time is step number x Δt_DEM; a CFD side that sets its own gets the start-time check.
   virtual coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) = 0;
   // One coupling step: this rank's particles at the start of the step (ids, x, v, d, ε_i).
   // The gas advances by Δt_CFD; returns β, u and ∇p for the SAME particles in the SAME order.

@@ -4,6 +4,7 @@
 // DEM side holds its own step. A field left empty (or 0 for a step) is "not known here" and is
 // learned from the peer; a field both sides set must be equal, else HandshakeMismatch names it.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ struct CouplingSettings {
   std::vector<std::string> particle_fields = default_particle_fields();
   std::string drag_law;               // a pcdd::make_drag_law name; "" = learn
   std::string porosity_source;        // "kernel" or "cell"; "" = learn
+  // [s] simulated time of this side at its first coupling step: DEM step number × Δt_DEM, the
+  // gas solver's time. A resumed run whose two sides start from different times would couple
+  // states that do not belong together, so both set must agree to within half a DEM step
+  // (HandshakeMismatch 'start_time' naming both times). NaN = not known here (a test peer):
+  // no check, the peer's value is kept.
+  double start_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 std::vector<std::uint8_t> encode_settings(const CouplingSettings& s);
@@ -27,6 +34,9 @@ CouplingSettings decode_settings(const std::vector<std::uint8_t>& payload);
 
 // Checks the peer's settings against ours and fills in what we did not know. Throws
 // HandshakeMismatch naming the field; CouplingError if a needed field is known to neither side.
+// Start times (both known) must satisfy |t_dem − t_cfd| < 0.5 Δt_DEM: the two sides' clocks
+// are sums of different steps (n·k·Δt_DEM vs k accumulated Δt_CFD), equal to round-off at the
+// same coupling step, while the nearest wrong start is a whole DEM step away.
 CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSettings& theirs);
 
 // n = Δt_CFD / Δt_DEM, which must be a positive integer (to 1e-9 relative); otherwise a

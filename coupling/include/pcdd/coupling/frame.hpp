@@ -9,7 +9,8 @@
 namespace pcdd::coupling {
 
 constexpr std::uint32_t kFrameMagic = 0x44444350u;  // "PCDD" read as little-endian bytes
-constexpr std::uint16_t kProtocolVersion = 1;
+// 2: the hello message ends with the sender's start time (CouplingSettings::start_time).
+constexpr std::uint16_t kProtocolVersion = 2;
 constexpr std::size_t kFrameHeaderSize = 16;
 // Largest payload accepted: a guard against allocating from a corrupted length field.
 constexpr std::uint64_t kMaxPayloadBytes = std::uint64_t(1) << 32;

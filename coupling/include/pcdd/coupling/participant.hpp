@@ -2,7 +2,8 @@
 // One side of a coupled run, with the lifecycle of preCICE-like coupling APIs:
 //
 //   Participant p(settings, transport);   // configure
-//   p.handshake();                        // agree on version, units, steps, layout, models
+//   p.handshake();                        // agree on version, units, steps, layout, models,
+//                                         // start time
 //   loop: p.send(...) / p.receive(...)    // exchange, once per coupling step
 //   p.finalize();                         // orderly goodbye both ways
 //

@@ -16,6 +16,7 @@
 #include <mpi.h>
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct InProcessSettings {
   double cfd_time_step = 0.0;   // [s] the gas solver's fixed Δt
   std::string drag_law;         // pcdd::make_drag_law name the gas uses
   std::string porosity_source;  // "cell" or "kernel"
+  // [s] the gas time at the start (runTime.value()), checked against the DEM's at the
+  // handshake (CouplingSettings::start_time); NaN = not checked.
+  // (Last, so that brace initialisers of the fields above still fit.)
+  double start_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What the solver does at the DEM's calls. All run collectively on every rank.

@@ -12,6 +12,7 @@
 // holds the same (replicated) data. Faults (peer lost, time-out, handshake mismatch, protocol)
 // throw pcdd::coupling::CouplingError after telling the peer (abort).
 #include <functional>
+#include <limits>
 #include <memory>
 #include <cstdint>
 #include <string>
@@ -38,6 +39,10 @@ struct SocketSourceSettings {
   double cfd_time_step = 0.0;     // [s] the gas solver's fixed Δt
   std::string drag_law;           // pcdd::make_drag_law name the gas uses
   std::string porosity_source;    // "cell" or "kernel"
+  // [s] the gas time at the start (runTime.value()), checked against the DEM's at the
+  // handshake (CouplingSettings::start_time); NaN = not checked.
+  // (Last, so that brace initialisers of the fields above still fit.)
+  double start_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 // How the master process shares data with the others (default: one process).
