@@ -335,19 +335,28 @@ void FixPorosityKernel::evaluate() {
   const double* radius = atom->radius;
   const int* mask = atom->mask;
 
-  xyz_.clear();
-  diameters_.clear();
-  local_index_.clear();
+  // Written through raw pointers into buffers sized for every atom (capacity kept between
+  // evaluations), then cut to the group: no per-value push_back.
+  xyz_.resize(3 * static_cast<std::size_t>(nall));
+  diameters_.resize(static_cast<std::size_t>(nall));
+  local_index_.resize(static_cast<std::size_t>(nlocal));
+  double* xyz = xyz_.data();
+  double* diameter = diameters_.data();
+  std::size_t n_total = 0, n_eval = 0;
   for (int pass = 0; pass < 2; ++pass) {  // local particles first, then ghosts that contribute
     const int begin = pass == 0 ? 0 : nlocal, end = pass == 0 ? nlocal : nall;
     for (int i = begin; i < end; ++i) {
       if (!(mask[i] & groupbit)) continue;
-      xyz_.insert(xyz_.end(), {x[i][0], x[i][1], x[i][2]});
-      diameters_.push_back(2.0 * radius[i]);
-      if (pass == 0) local_index_.push_back(i);
+      xyz[3 * n_total] = x[i][0];
+      xyz[3 * n_total + 1] = x[i][1];
+      xyz[3 * n_total + 2] = x[i][2];
+      diameter[n_total++] = 2.0 * radius[i];
+      if (pass == 0) local_index_[n_eval++] = i;
     }
   }
-  const std::size_t n_eval = local_index_.size(), n_total = diameters_.size();
+  xyz_.resize(3 * n_total);
+  diameters_.resize(n_total);
+  local_index_.resize(n_eval);
   estimator_->solid_sums(xyz_.data(), diameters_.data(), n_eval, n_total, sums_);
 
   if (!lambda_known_) {
