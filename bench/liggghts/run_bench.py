@@ -11,7 +11,12 @@ smallest CPU time (user + system of the LIGGGHTS processes, from the OS) and the
 LIGGGHTS "Loop time" (wall) count. On a shared machine the CPU time is the robust figure:
 other processes stretch the wall time but not the CPU time.
 
-usage: run_bench.py STOCK_EXE PCDD_EXE WORKDIR [--steps N] [--repeat R] [--np P]"""
+The runs are interleaved (every case once, then every case again, ...), so that a change of the
+machine's load hits all cases alike. With --baseline OLD_PCDD_EXE the pcdd cases are also run
+with that binary (e.g. a build of the previous commit), interleaved with the others.
+
+usage: run_bench.py STOCK_EXE PCDD_EXE WORKDIR [--steps N] [--repeat R] [--np P]
+                    [--baseline OLD_PCDD_EXE]"""
 import argparse
 import os
 import re
@@ -42,9 +47,14 @@ def main():
     p.add_argument("--steps", type=int, default=10000)
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--np", type=int, default=1)
+    p.add_argument("--baseline", help="a second pcdd-liggghts (e.g. the previous commit's)")
     a = p.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
-    exe = {"stock": a.stock, "pcdd": a.pcdd}
+    exe = {"stock": a.stock, "pcdd": a.pcdd, "baseline": a.baseline}
+    cases = list(CASES)
+    if a.baseline:
+        cases += [(name + " [baseline binary]", "baseline", coh, por)
+                  for name, which, coh, por in CASES if which == "pcdd"]
     lines = [f"{a.steps} DEM steps, 8230 particles, {a.np} MPI process(es), best of {a.repeat}", "",
              "| particle set | case | CPU time [s] | CPU ratio to stock | loop (wall) time [s] | wall ratio |",
              "|---|---|---|---|---|---|"]
@@ -53,10 +63,10 @@ def main():
         if not os.path.exists(data):
             subprocess.run([sys.executable, MAKE, "randomslab", data, "8230", "2.5e-3", repr(height),
                             "54e-6", "1"], check=True)
-        stock = None
-        for name, which, coh, por in CASES:
-            best, best_cpu = float("inf"), float("inf")
-            for _ in range(a.repeat):
+        best = {name: float("inf") for name, *_ in cases}
+        best_cpu = dict(best)
+        for _ in range(a.repeat):
+            for name, which, coh, por in cases:
                 cmd = [exe[which], "-in", os.path.join(HERE, "in.riser_bench"), "-log", "none",
                        "-var", "data", data, "-var", "nsteps", str(a.steps),
                        "-var", "cohesion", str(coh), "-var", "porosity", str(por)]
@@ -67,12 +77,12 @@ def main():
                                      text=True, errors="replace", check=True).stdout
                 after = resource.getrusage(resource.RUSAGE_CHILDREN)
                 cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-                best = min(best, loop_time(out))
-                best_cpu = min(best_cpu, cpu)
-            if stock is None:
-                stock = (best_cpu, best)
-            lines.append(f"| {bed_name} | {name} | {best_cpu:.2f} | {best_cpu / stock[0]:.2f} | "
-                         f"{best:.2f} | {best / stock[1]:.2f} |")
+                best[name] = min(best[name], loop_time(out))
+                best_cpu[name] = min(best_cpu[name], cpu)
+        stock = cases[0][0]
+        for name, *_ in cases:
+            lines.append(f"| {bed_name} | {name} | {best_cpu[name]:.2f} | {best_cpu[name] / best_cpu[stock]:.2f} | "
+                         f"{best[name]:.2f} | {best[name] / best[stock]:.2f} |")
             print(lines[-1], flush=True)
     print("\n".join(lines))
 
