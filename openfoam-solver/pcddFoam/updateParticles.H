@@ -77,8 +77,7 @@ if (particleSource)
     vectorField& kdUp = KdUp.primitiveFieldRef();
     kd = 0;
     kdUp = Zero;
-    coupling.deposit(betaI, kd);
-    coupling.deposit(betaV, kdUp);
+    coupling.deposit(betaI, kd, betaV, kdUp);
     const scalarField rhoV(rhoGas.value()*coupling.couplingVolume());
     kd /= rhoV;
     kdUp /= rhoV;

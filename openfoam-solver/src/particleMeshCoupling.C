@@ -48,6 +48,7 @@ particleMeshCoupling::particleMeshCoupling
             << solD << ")" << exit(FatalError);
     }
     buildBins();
+    buildGrid();
 }
 
 
@@ -144,6 +145,56 @@ void particleMeshCoupling::buildBins()
 }
 
 
+void particleMeshCoupling::buildGrid()
+{
+    grid_ = false;
+    gridCell_.clear();
+    const label nCells = mesh_.nCells();
+    if (!boxCells_ || nCells == 0) return;
+    const int dims = quasi2D_ ? 2 : 3;
+    label n[3] = {1, 1, 1};
+    for (int k = 0; k < dims; ++k)
+    {
+        std::vector<scalar>& e = edges_[k];
+        e.clear();
+        e.reserve(2*nCells);
+        for (label c = 0; c < nCells; ++c)
+        {
+            e.push_back(bbMin_[c][k]);
+            e.push_back(bbMax_[c][k]);
+        }
+        std::sort(e.begin(), e.end());
+        e.erase(std::unique(e.begin(), e.end()), e.end());
+        n[k] = label(e.size()) - 1;
+        if (n[k] < 1) return;
+    }
+    // As many slots as cells, and each cell on its own slot: every slot holds one cell.
+    if (n[0]*n[1]*n[2] != nCells) return;
+    labelList slotCell(nCells, -1);
+    for (label c = 0; c < nCells; ++c)
+    {
+        label slot = 0;
+        for (int k = dims - 1; k >= 0; --k)
+        {
+            const std::vector<scalar>& e = edges_[k];
+            const label i =
+                label(std::lower_bound(e.begin(), e.end(), bbMin_[c][k]) - e.begin());
+            // The cell must span exactly one grid interval (bounds compared exactly).
+            if (i >= n[k] || e[i] != bbMin_[c][k] || e[i + 1] != bbMax_[c][k]) return;
+            slot = slot*n[k] + i;
+        }
+        if (slotCell[slot] != -1) return;
+        slotCell[slot] = c;
+    }
+    gridCell_.transfer(slotCell);
+    for (int k = 0; k < dims; ++k)
+    {
+        gridStep_[k] = (edges_[k].back() - edges_[k].front())/n[k];
+    }
+    grid_ = true;
+}
+
+
 void particleMeshCoupling::candidateCells
 (
     const point& lo,
@@ -154,6 +205,48 @@ void particleMeshCoupling::candidateCells
     cells.clear();
     if (bins_.empty()) return;
     const int dims = quasi2D_ ? 2 : 3;
+    if (grid_)
+    {
+        // A non-finite box finds nothing (as the bins' index arithmetic does).
+        for (int k = 0; k < dims; ++k)
+        {
+            if (!std::isfinite(lo[k]) || !std::isfinite(hi[k])) return;
+        }
+        // Slot i overlaps in direction k iff edge[i + 1] > lo and edge[i] < hi: the same
+        // comparisons as the bins' box test below, on the same numbers. With
+        // below = #{edges <= lo} and under = #{edges < hi} that is i in
+        // [below − 1, under − 1]. The counts start from a guess for evenly spaced edges and
+        // are corrected by exact comparisons (a binary search costs more here: its
+        // branches mispredict).
+        label i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0}, n[3] = {1, 1, 1};
+        for (int k = 0; k < dims; ++k)
+        {
+            const std::vector<scalar>& e = edges_[k];
+            const label ne = label(e.size());
+            n[k] = ne - 1;
+            const auto guess = [&](scalar x)
+            {
+                const scalar g = (x - e[0])/gridStep_[k];
+                return g < 0 ? label(0) : g >= n[k] ? ne : label(g) + 1;
+            };
+            label below = guess(lo[k]);
+            while (below > 0 && !(e[below - 1] <= lo[k])) --below;
+            while (below < ne && e[below] <= lo[k]) ++below;
+            label under = guess(hi[k]);
+            while (under > 0 && !(e[under - 1] < hi[k])) --under;
+            while (under < ne && e[under] < hi[k]) ++under;
+            i0[k] = max(label(0), below - 1);
+            i1[k] = min(n[k] - 1, under - 1);
+            if (i0[k] > i1[k]) return;
+        }
+        for (label kz = i0[2]; kz <= i1[2]; ++kz)
+        for (label jy = i0[1]; jy <= i1[1]; ++jy)
+        for (label ix = i0[0]; ix <= i1[0]; ++ix)
+            cells.append(gridCell_[(kz*n[1] + jy)*n[0] + ix]);
+        // Ascending, as the bins give them (cell numbering need not follow the slots).
+        std::sort(cells.begin(), cells.end());
+        return;
+    }
     label i0[3], i1[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -225,7 +318,7 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
     cell_.clear();
     weight_.clear();
 
-    DynamicList<label> cand;
+    DynamicList<label>& cand = cand_;
     for (label i = 0; i < nParticles_; ++i)
     {
         start_[i] = cell_.size();
@@ -467,9 +560,30 @@ void particleMeshCoupling::average
     const volScalarField& b, List<scalar>& bi
 ) const
 {
-    localAverage(start_, cell_, weight_, nParticles_, u.primitiveField(), ui);
-    localAverage(start_, cell_, weight_, nParticles_, a.primitiveField(), ai);
-    localAverage(start_, cell_, weight_, nParticles_, b.primitiveField(), bi);
+    // One pass over the weights for the three fields; each sum in the order of
+    // localAverage (the same numbers as three separate passes).
+    const vectorField& uc = u.primitiveField();
+    const scalarField& ac = a.primitiveField();
+    const scalarField& bc = b.primitiveField();
+    ui.setSize(nParticles_);
+    ai.setSize(nParticles_);
+    bi.setSize(nParticles_);
+    for (label i = 0; i < nParticles_; ++i)
+    {
+        vector su(Zero);
+        scalar sa = 0, sb = 0;
+        for (label e = start_[i]; e < start_[i + 1]; ++e)
+        {
+            const scalar w = weight_[e];
+            const label c = cell_[e];
+            su += w*uc[c];
+            sa += w*ac[c];
+            sb += w*bc[c];
+        }
+        ui[i] = su;
+        ai[i] = sa;
+        bi[i] = sb;
+    }
     combineColumns
     ({
         {reinterpret_cast<scalar*>(ui.begin()), 3},
@@ -485,8 +599,24 @@ void particleMeshCoupling::average
     const volVectorField& g, List<vector>& gi
 ) const
 {
-    localAverage(start_, cell_, weight_, nParticles_, u.primitiveField(), ui);
-    localAverage(start_, cell_, weight_, nParticles_, g.primitiveField(), gi);
+    // One pass for both fields, each sum in localAverage's order.
+    const vectorField& uc = u.primitiveField();
+    const vectorField& gc = g.primitiveField();
+    ui.setSize(nParticles_);
+    gi.setSize(nParticles_);
+    for (label i = 0; i < nParticles_; ++i)
+    {
+        vector su(Zero), sg(Zero);
+        for (label e = start_[i]; e < start_[i + 1]; ++e)
+        {
+            const scalar w = weight_[e];
+            const label c = cell_[e];
+            su += w*uc[c];
+            sg += w*gc[c];
+        }
+        ui[i] = su;
+        gi[i] = sg;
+    }
     combineColumns
     ({
         {reinterpret_cast<scalar*>(ui.begin()), 3},
@@ -508,6 +638,24 @@ void particleMeshCoupling::deposit(const UList<vector>& q, vectorField& cells) c
     for (label i = 0; i < nParticles_; ++i)
         for (label e = start_[i]; e < start_[i + 1]; ++e)
             cells[cell_[e]] += weight_[e]*q[i];
+}
+
+
+void particleMeshCoupling::deposit
+(
+    const UList<scalar>& q, scalarField& cells,
+    const UList<vector>& qv, vectorField& cellsV
+) const
+{
+    // One pass over the weights; each cell's sums in the order of the separate deposits.
+    for (label i = 0; i < nParticles_; ++i)
+        for (label e = start_[i]; e < start_[i + 1]; ++e)
+        {
+            const scalar w = weight_[e];
+            const label c = cell_[e];
+            cells[c] += w*q[i];
+            cellsV[c] += w*qv[i];
+        }
 }
 
 } // End namespace pcddFoam

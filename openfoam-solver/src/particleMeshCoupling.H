@@ -38,6 +38,8 @@
 #include "pcdd/foam/particle_source.hpp"
 #include "pcdd/foam/distributed_particles.hpp"
 
+#include <vector>
+
 namespace Foam
 {
 namespace pcddFoam
@@ -103,6 +105,12 @@ public:
     //- Deposit per-particle values: result_c = Σ_i w_ic q_i (local cells).
     void deposit(const UList<scalar>& q, scalarField& cells) const;
     void deposit(const UList<vector>& q, vectorField& cells) const;
+    //- Both at once (one pass over the weights; the same numbers as two deposits).
+    void deposit
+    (
+        const UList<scalar>& q, scalarField& cells,
+        const UList<vector>& qv, vectorField& cellsV
+    ) const;
 
     //- Σ_i q_i over all particles, each counted once (global, every process).
     vector particleSum(const UList<vector>& q) const;
@@ -118,7 +126,9 @@ private:
     void cellBoxes();
     void checkQuasi2DMesh(const dictionary& dict);
     void buildBins();
-    //- Cells whose bounding box overlaps [lo, hi] (quasi-2D: x-y only).
+    //- The grid lookup below, when the local cells are a tensor-product grid of boxes.
+    void buildGrid();
+    //- Cells whose bounding box overlaps [lo, hi] (quasi-2D: x-y only), in ascending order.
     void candidateCells(const point& lo, const point& hi, DynamicList<label>& cells) const;
     //- Cell among `cand` that holds p, or -1.
     label containingCell(const point& p, const DynamicList<label>& cand) const;
@@ -146,6 +156,17 @@ private:
     label nb_[3] = {0, 0, 0};
     labelListList bins_;
 
+    // Tensor-product grid of the local cells (blockMesh-type meshes): every cell is the box
+    // [edges_[k][i_k], edges_[k][i_k + 1]] in each direction k, every grid slot holds one cell,
+    // edges strictly increasing and exactly equal to the cells' box bounds. Then the cells a
+    // particle's box overlaps follow from index ranges per direction (candidateCells) instead
+    // of the bins' candidate lists and their sort/unique (≈ 40 % of the mapping's cost in the
+    // coupled riser); the set and its order are the same. Quasi-2D: z not indexed.
+    bool grid_ = false;
+    std::vector<scalar> edges_[3];
+    labelList gridCell_;       // slot (k*ny + j)*nx + i -> cell
+    scalar gridStep_[3] = {1, 1, 1};  // mean edge spacing: the first guess of a lookup
+
     // weights in CSR form: particle i owns entries [start_[i], start_[i+1])
     label nParticles_ = 0;
     label outside_ = 0;        // particles with no overlap on any process
@@ -161,6 +182,7 @@ private:
     mutable List<scalar> Vp_;          // porosity(): particle volumes
     mutable scalarField solid_;        // porosity(): deposited solid volume per cell
     mutable List<scalar> packed_;      // combineColumns(): interleaved columns
+    DynamicList<label> cand_;          // update(): candidate cells of one particle
 };
 
 } // End namespace pcddFoam
