@@ -585,7 +585,7 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
   }
   coupling::FluidAtParticles& fl = fluid_;
   const std::string why = collective([&] {
-    fl = cfd_->advance(s);
+    cfd_->advance(s, fl);
     check_reply(s, fl);
   });
   if (!why.empty()) fail(why);

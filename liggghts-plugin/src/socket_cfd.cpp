@@ -51,10 +51,10 @@ void scatter_from_root(const std::vector<double>& all, int per, const std::vecto
                MPI_DOUBLE, 0, world);
 }
 
-std::vector<int> counts_on_root(int mine, MPI_Comm world, int nprocs) {
-  std::vector<int> counts(nprocs);
+// Each rank's count on rank 0, into `counts` (kept by the caller).
+void counts_on_root(int mine, MPI_Comm world, int nprocs, std::vector<int>& counts) {
+  counts.resize(nprocs);
   MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  return counts;
 }
 
 }  // namespace
@@ -103,10 +103,10 @@ coupling::CouplingSettings SocketCfd::handshake(const coupling::CouplingSettings
   return coupling::decode_settings(agreed);
 }
 
-coupling::FluidAtParticles SocketCfd::advance(const coupling::ParticleState& local) {
+void SocketCfd::advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) {
   const int mine = static_cast<int>(local.size());
   std::vector<int>& counts = counts_;
-  counts = counts_on_root(mine, world_, nprocs_);
+  counts_on_root(mine, world_, nprocs_, counts);
   MPI_Bcast(counts.data(), nprocs_, MPI_INT, 0, world_);
   coupling::ParticleState& s = state_;
   gather_to_root(local.id, 1, counts, world_, me_, n_, displ_, s.id);
@@ -161,19 +161,16 @@ coupling::FluidAtParticles SocketCfd::advance(const coupling::ParticleState& loc
     }
   }
   agree(ok, why);
-  // The reply is returned by value (the CfdInProcess interface): these are its only
-  // allocations per step on this side.
-  coupling::FluidAtParticles out;
+  // Into the caller's reply (kept by the fix from step to step).
   out.id = local.id;
   scatter_from_root(beta, 1, counts, mine, world_, n_, displ_, out.beta);
   scatter_from_root(u, 3, counts, mine, world_, n_, displ_, out.gas_velocity);
   scatter_from_root(grad, 3, counts, mine, world_, n_, displ_, out.pressure_gradient);
-  return out;
 }
 
 void SocketCfd::exchanged(const coupling::ExchangedMomentum& local) {
   std::vector<int>& counts = counts_;
-  counts = counts_on_root(static_cast<int>(local.size()), world_, nprocs_);
+  counts_on_root(static_cast<int>(local.size()), world_, nprocs_, counts);
   coupling::ExchangedMomentum& m = momentum_;
   gather_to_root(local.id, 1, counts, world_, me_, n_, displ_, m.id);
   gather_to_root(local.impulse, 3, counts, world_, me_, n_, displ_, m.impulse);

@@ -31,7 +31,7 @@ class SocketCfd final : public CfdInProcess {
   ~SocketCfd() override;
 
   coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) override;
-  coupling::FluidAtParticles advance(const coupling::ParticleState& local) override;
+  void advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) override;
   void exchanged(const coupling::ExchangedMomentum& local) override;
   void finalize() override;
   void abort(const std::string& why) noexcept override;

@@ -79,8 +79,8 @@ coupling::CouplingSettings InProcessParticleSource::handshake(
   return agreed;
 }
 
-coupling::FluidAtParticles InProcessParticleSource::advance(
-    const coupling::ParticleState& local) {
+void InProcessParticleSource::advance(const coupling::ParticleState& local,
+                                      coupling::FluidAtParticles& out) {
   if (!handshaken_) throw coupling::ProtocolError("coupling step before the handshake");
   if (in_step_)
     throw coupling::ProtocolError("a coupling step started before the last one's impulses came");
@@ -97,11 +97,13 @@ coupling::FluidAtParticles InProcessParticleSource::advance(
         steps_.run_end() + "): make the DEM run (n DEM steps per gas step) and the gas "
         "endTime cover the same time");
 
-  // The particles to the ranks whose cells they overlap.
-  std::vector<double> radius(n), packed(kStateFields * n);
+  // The particles to the ranks whose cells they overlap (the buffers are members: their
+  // storage is reused from step to step).
+  radius_.resize(n);
+  packed_.resize(kStateFields * n);
   for (std::size_t i = 0; i < n; ++i) {
-    radius[i] = 0.5 * local.diameter[i];
-    double* p = &packed[kStateFields * i];
+    radius_[i] = 0.5 * local.diameter[i];
+    double* p = &packed_[kStateFields * i];
     for (int k = 0; k < 3; ++k) {
       p[k] = local.position[3 * i + k];
       p[3 + k] = local.velocity[3 * i + k];
@@ -109,16 +111,16 @@ coupling::FluidAtParticles InProcessParticleSource::advance(
     p[6] = local.diameter[i];
     p[7] = local.porosity[i];
   }
-  dist_.plan(local.position, radius, local.id);
+  dist_.plan(local.position, radius_, local.id);
   local_ids_ = local.id;
-  const std::vector<double> copies = dist_.forward(packed, kStateFields);
+  dist_.forward(packed_, kStateFields, per_copy_);
   const std::size_t m = dist_.copies();
   set_.position.resize(m);
   set_.velocity.resize(m);
   set_.diameter.resize(m);
   set_.kernel_porosity.resize(m);
   for (std::size_t c = 0; c < m; ++c) {
-    const double* p = &copies[kStateFields * c];
+    const double* p = &per_copy_[kStateFields * c];
     set_.position[c] = {p[0], p[1], p[2]};
     set_.velocity[c] = {p[3], p[4], p[5]};
     set_.diameter[c] = p[6];
@@ -135,30 +137,28 @@ coupling::FluidAtParticles InProcessParticleSource::advance(
     throw coupling::CouplingError("the gas step gave no gas data at the particles");
 
   // β, u, ∇p back to each particle's DEM rank, from its primary copy.
-  std::vector<double> fluid(kFluidFields * m);
+  per_copy_.resize(kFluidFields * m);
   for (std::size_t c = 0; c < m; ++c) {
-    double* f = &fluid[kFluidFields * c];
+    double* f = &per_copy_[kFluidFields * c];
     f[0] = gas_.beta[c];
     for (int k = 0; k < 3; ++k) {
       f[1 + k] = gas_.gas_velocity[c][k];
       f[4 + k] = gas_.grad_p[c][k];
     }
   }
-  const std::vector<double> mine = dist_.from_primary(fluid, kFluidFields);
-  coupling::FluidAtParticles out;
+  dist_.from_primary(per_copy_, kFluidFields, per_origin_);
   out.id = local.id;
   out.beta.resize(n);
   out.gas_velocity.resize(3 * n);
   out.pressure_gradient.resize(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double* f = &mine[kFluidFields * i];
+    const double* f = &per_origin_[kFluidFields * i];
     out.beta[i] = f[0];
     for (int k = 0; k < 3; ++k) {
       out.gas_velocity[3 * i + k] = f[1 + k];
       out.pressure_gradient[3 * i + k] = f[4 + k];
     }
   }
-  return out;
 }
 
 void InProcessParticleSource::exchanged(const coupling::ExchangedMomentum& local) {
@@ -171,10 +171,10 @@ void InProcessParticleSource::exchanged(const coupling::ExchangedMomentum& local
     throw coupling::ProtocolError("exchanged momentum without a coupling step");
   // By id to each particle's DEM rank of advance() (particles may have moved or gone), then to
   // its copies. A particle deleted during the step and not reported received nothing.
-  const std::vector<double> per_origin = dist_.route_by_id(local.id, local.impulse, 3);
-  const std::vector<double> per_copy = dist_.forward(per_origin, 3);
+  dist_.route_by_id(local.id, local.impulse, 3, per_origin_);
+  dist_.forward(per_origin_, 3, per_copy_);
   for (std::size_t c = 0; c < impulse_.size(); ++c)
-    impulse_[c] = {per_copy[3 * c], per_copy[3 * c + 1], per_copy[3 * c + 2]};
+    impulse_[c] = {per_copy_[3 * c], per_copy_[3 * c + 1], per_copy_[3 * c + 2]};
   steps_.finish_step();
   in_step_ = false;
   ++steps_done_;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <string>
-#include <unordered_map>
+#include <cstddef>
 
 #include "pcdd/coupling/coupling_error.hpp"
 
@@ -12,12 +12,25 @@ namespace foam {
 
 namespace {
 
-// Sends block r of `send` (send_count[r] numbers from send_offset[r]) to rank r; returns what
-// arrived, blocks in rank order, with their counts/offsets.
-std::vector<double> all_to_all(MPI_Comm comm, const std::vector<double>& send,
-                               const std::vector<int>& send_count,
-                               const std::vector<int>& send_offset, std::vector<int>& recv_count,
-                               std::vector<int>& recv_offset) {
+// Sends block r of `send` (send_count[r] numbers from send_offset[r]) to rank r; the receiving
+// layout (rc, ro) must be the one that matches. n_send / n_recv: the buffers' lengths.
+void exchange(MPI_Comm comm, const double* send, std::size_t n_send,
+              const std::vector<int>& send_count, const std::vector<int>& send_offset,
+              double* recv, std::size_t n_recv, const std::vector<int>& recv_count,
+              const std::vector<int>& recv_offset) {
+  // MPI wants non-null buffers on some implementations even for zero counts.
+  double send_dummy = 0.0, recv_dummy = 0.0;
+  MPI_Alltoallv(n_send ? send : &send_dummy, send_count.data(), send_offset.data(), MPI_DOUBLE,
+                n_recv ? recv : &recv_dummy, recv_count.data(), recv_offset.data(), MPI_DOUBLE,
+                comm);
+}
+
+// The same when the counts that arrive are not known: they are exchanged first; `recv` gets
+// what arrived, blocks in rank order, with their counts/offsets.
+void all_to_all(MPI_Comm comm, const std::vector<double>& send,
+                const std::vector<int>& send_count, const std::vector<int>& send_offset,
+                std::vector<int>& recv_count, std::vector<int>& recv_offset,
+                std::vector<double>& recv) {
   const std::size_t p = send_count.size();
   recv_count.assign(p, 0);
   recv_offset.assign(p, 0);
@@ -27,41 +40,22 @@ std::vector<double> all_to_all(MPI_Comm comm, const std::vector<double>& send,
     recv_offset[r] = total;
     total += recv_count[r];
   }
-  std::vector<double> recv(static_cast<std::size_t>(total));
-  // MPI wants non-null buffers on some implementations even for zero counts.
-  double dummy = 0.0;
-  MPI_Alltoallv(send.empty() ? &dummy : send.data(), send_count.data(), send_offset.data(),
-                MPI_DOUBLE, recv.empty() ? &dummy : recv.data(), recv_count.data(),
-                recv_offset.data(), MPI_DOUBLE, comm);
-  return recv;
+  recv.resize(static_cast<std::size_t>(total));
+  exchange(comm, send.data(), send.size(), send_count, send_offset, recv.data(), recv.size(),
+           recv_count, recv_offset);
 }
 
-// The same when the counts that arrive are known (the plan's): one collective, not two.
-std::vector<double> all_to_all_known(MPI_Comm comm, const std::vector<double>& send,
-                                     const std::vector<int>& send_count,
-                                     const std::vector<int>& send_offset,
-                                     const std::vector<int>& recv_count,
-                                     const std::vector<int>& recv_offset, std::size_t total) {
-  std::vector<double> recv(total);
-  double dummy = 0.0;
-  MPI_Alltoallv(send.empty() ? &dummy : send.data(), send_count.data(), send_offset.data(),
-                MPI_DOUBLE, recv.empty() ? &dummy : recv.data(), recv_count.data(),
-                recv_offset.data(), MPI_DOUBLE, comm);
-  return recv;
-}
-
-// Flattens one vector per destination rank.
-std::vector<double> flatten(const std::vector<std::vector<double>>& per_rank,
-                            std::vector<int>& count, std::vector<int>& offset) {
+// Flattens one vector per destination rank into `out`.
+void flatten(const std::vector<std::vector<double>>& per_rank, std::vector<int>& count,
+             std::vector<int>& offset, std::vector<double>& out) {
   count.assign(per_rank.size(), 0);
   offset.assign(per_rank.size(), 0);
-  std::vector<double> out;
+  out.clear();
   for (std::size_t r = 0; r < per_rank.size(); ++r) {
     offset[r] = static_cast<int>(out.size());
     count[r] = static_cast<int>(per_rank[r].size());
     out.insert(out.end(), per_rank[r].begin(), per_rank[r].end());
   }
-  return out;
 }
 
 int directory_rank(std::int64_t id, int size) {
@@ -121,7 +115,8 @@ void ParticleDistribution::plan(const std::vector<double>& position,
   n_origin_ = n;
   origin_id_ = id;
   first_dest_.assign(n, -1);
-  std::vector<std::vector<std::size_t>> to(static_cast<std::size_t>(size_));
+  plan_to_.resize(static_cast<std::size_t>(size_));
+  for (auto& t : plan_to_) t.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double* x = &position[3 * i];
     const double r = radius[i];
@@ -132,69 +127,83 @@ void ParticleDistribution::plan(const std::vector<double>& position,
       for (int k = 0; k < dims_; ++k)
         overlap = overlap && x[k] + r >= b.lo[k] && x[k] - r <= b.hi[k];
       if (!overlap) continue;
-      to[static_cast<std::size_t>(q)].push_back(i);
+      plan_to_[static_cast<std::size_t>(q)].push_back(i);
       if (first_dest_[i] < 0) first_dest_[i] = q;
     }
     if (first_dest_[i] < 0) {
       // Near no rank's cells: its own rank answers (no overlap there either: no drag).
-      to[static_cast<std::size_t>(rank_)].push_back(i);
+      plan_to_[static_cast<std::size_t>(rank_)].push_back(i);
       first_dest_[i] = rank_;
     }
   }
   send_index_.clear();
-  std::vector<double> flags;
+  plan_flags_.clear();
   for (int q = 0; q < size_; ++q) {
+    const std::vector<std::size_t>& to = plan_to_[static_cast<std::size_t>(q)];
     send_offset_[static_cast<std::size_t>(q)] = static_cast<int>(send_index_.size());
-    send_count_[static_cast<std::size_t>(q)] = static_cast<int>(to[static_cast<std::size_t>(q)].size());
-    for (const std::size_t i : to[static_cast<std::size_t>(q)]) {
+    send_count_[static_cast<std::size_t>(q)] = static_cast<int>(to.size());
+    for (const std::size_t i : to) {
       send_index_.push_back(i);
-      flags.push_back(first_dest_[i] == q ? 1.0 : 0.0);
+      plan_flags_.push_back(first_dest_[i] == q ? 1.0 : 0.0);
     }
   }
-  const std::vector<double> got =
-      all_to_all(comm_, flags, send_count_, send_offset_, recv_count_, recv_offset_);
-  n_copy_ = got.size();
+  all_to_all(comm_, plan_flags_, send_count_, send_offset_, recv_count_, recv_offset_,
+             plan_got_);
+  n_copy_ = plan_got_.size();
   primary_.resize(n_copy_);
-  for (std::size_t c = 0; c < n_copy_; ++c) primary_[c] = got[c] != 0.0 ? 1 : 0;
+  for (std::size_t c = 0; c < n_copy_; ++c) primary_[c] = plan_got_[c] != 0.0 ? 1 : 0;
 }
 
-std::vector<double> ParticleDistribution::to_copies(const std::vector<double>& per_origin,
-                                                    int width) const {
+void ParticleDistribution::scale_layout(bool to_copies, int width) const {
+  // Origins send send_count_ slots to each rank and receive recv_count_ copies; back the other
+  // way round.
+  const std::vector<int>& sc = to_copies ? send_count_ : recv_count_;
+  const std::vector<int>& so = to_copies ? send_offset_ : recv_offset_;
+  const std::vector<int>& rc = to_copies ? recv_count_ : send_count_;
+  const std::vector<int>& ro = to_copies ? recv_offset_ : send_offset_;
+  const std::size_t p = sc.size();
+  wsc_.resize(p);
+  wso_.resize(p);
+  wrc_.resize(p);
+  wro_.resize(p);
+  for (std::size_t q = 0; q < p; ++q) {
+    wsc_[q] = sc[q] * width;
+    wso_[q] = so[q] * width;
+    wrc_[q] = rc[q] * width;
+    wro_[q] = ro[q] * width;
+  }
+}
+
+void ParticleDistribution::pack_copies(const double* per_origin, int width) const {
   const std::size_t w = static_cast<std::size_t>(width);
-  std::vector<double> send(send_index_.size() * w);
+  send_.resize(send_index_.size() * w);
   for (std::size_t s = 0; s < send_index_.size(); ++s)
-    for (std::size_t k = 0; k < w; ++k) send[s * w + k] = per_origin[send_index_[s] * w + k];
-  std::vector<int> sc(send_count_), so(send_offset_), rc(recv_count_), ro(recv_offset_);
-  for (std::size_t q = 0; q < sc.size(); ++q) {
-    sc[q] *= width;
-    so[q] *= width;
-    rc[q] *= width;
-    ro[q] *= width;
-  }
-  return all_to_all_known(comm_, send, sc, so, rc, ro, n_copy_ * w);
+    for (std::size_t k = 0; k < w; ++k) send_[s * w + k] = per_origin[send_index_[s] * w + k];
 }
 
-std::vector<double> ParticleDistribution::to_origins(const double* per_copy, int width) const {
+void ParticleDistribution::send_copies(int width, double* per_copy) const {
+  scale_layout(true, width);
+  exchange(comm_, send_.data(), send_.size(), wsc_, wso_, per_copy,
+           n_copy_ * static_cast<std::size_t>(width), wrc_, wro_);
+}
+
+void ParticleDistribution::to_origins(const double* per_copy, int width, double* slots) const {
+  // The copies are already in receive order (blocks by origin rank): sent as they are. What
+  // comes back from rank q is in the order this rank sent to q: send-slot order.
   const std::size_t w = static_cast<std::size_t>(width);
-  std::vector<double> send(per_copy, per_copy + n_copy_ * w);
-  std::vector<int> sc(recv_count_), so(recv_offset_), rc(send_count_), ro(send_offset_);
-  for (std::size_t q = 0; q < sc.size(); ++q) {
-    sc[q] *= width;
-    so[q] *= width;
-    rc[q] *= width;
-    ro[q] *= width;
-  }
-  // What comes back from rank q is in the order this rank sent to q: send-slot order.
-  return all_to_all_known(comm_, send, sc, so, rc, ro, send_index_.size() * w);
+  scale_layout(false, width);
+  exchange(comm_, per_copy, n_copy_ * w, wsc_, wso_, slots, send_index_.size() * w, wrc_, wro_);
 }
 
-std::vector<double> ParticleDistribution::forward(const std::vector<double>& per_origin,
-                                                  int width) const {
+void ParticleDistribution::forward(const std::vector<double>& per_origin, int width,
+                                   std::vector<double>& per_copy) const {
   if (per_origin.size() != n_origin_ * static_cast<std::size_t>(width))
     throw coupling::ProtocolError("particle distribution: " + std::to_string(per_origin.size()) +
                                   " values for " + std::to_string(n_origin_) + " particles of width " +
                                   std::to_string(width));
-  return to_copies(per_origin, width);
+  pack_copies(per_origin.data(), width);  // before the resize: per_copy may be per_origin
+  per_copy.resize(n_copy_ * static_cast<std::size_t>(width));
+  send_copies(width, per_copy.data());
 }
 
 void ParticleDistribution::combine(double* per_copy, std::size_t n_copies, int width) const {
@@ -202,98 +211,117 @@ void ParticleDistribution::combine(double* per_copy, std::size_t n_copies, int w
     throw coupling::ProtocolError("particle distribution: combine of " + std::to_string(n_copies) +
                                   " copies, the plan has " + std::to_string(n_copy_));
   const std::size_t w = static_cast<std::size_t>(width);
-  const std::vector<double> partial = to_origins(per_copy, width);
-  std::vector<double> total(n_origin_ * w, 0.0);
-  std::vector<char> seen(n_origin_, 0);
+  slots_.resize(send_index_.size() * w);
+  to_origins(per_copy, width, slots_.data());
+  total_.assign(n_origin_ * w, 0.0);
+  seen_.assign(n_origin_, 0);
   // Slots in rank order: each particle's partials are summed in destination-rank order,
   // starting from the first one (a single copy keeps its value bit for bit).
   for (std::size_t s = 0; s < send_index_.size(); ++s) {
     const std::size_t i = send_index_[s];
     for (std::size_t k = 0; k < w; ++k) {
-      if (seen[i]) total[i * w + k] += partial[s * w + k];
-      else total[i * w + k] = partial[s * w + k];
+      if (seen_[i]) total_[i * w + k] += slots_[s * w + k];
+      else total_[i * w + k] = slots_[s * w + k];
     }
-    seen[i] = 1;
+    seen_[i] = 1;
   }
-  const std::vector<double> back = to_copies(total, width);
-  std::copy(back.begin(), back.end(), per_copy);
+  pack_copies(total_.data(), width);
+  send_copies(width, per_copy);
 }
 
-std::vector<double> ParticleDistribution::from_primary(const std::vector<double>& per_copy,
-                                                       int width) const {
+void ParticleDistribution::from_primary(const std::vector<double>& per_copy, int width,
+                                        std::vector<double>& per_origin) const {
   const std::size_t w = static_cast<std::size_t>(width);
   if (per_copy.size() != n_copy_ * w)
     throw coupling::ProtocolError("particle distribution: " + std::to_string(per_copy.size()) +
                                   " values for " + std::to_string(n_copy_) + " copies of width " +
                                   std::to_string(width));
-  const std::vector<double> back = to_origins(per_copy.data(), width);
-  std::vector<double> out(n_origin_ * w, 0.0);
+  slots_.resize(send_index_.size() * w);
+  to_origins(per_copy.data(), width, slots_.data());  // before per_origin changes (may alias)
+  per_origin.assign(n_origin_ * w, 0.0);
   for (int q = 0; q < size_; ++q) {
     const std::size_t b = static_cast<std::size_t>(send_offset_[static_cast<std::size_t>(q)]);
     const std::size_t e = b + static_cast<std::size_t>(send_count_[static_cast<std::size_t>(q)]);
     for (std::size_t s = b; s < e; ++s) {
       const std::size_t i = send_index_[s];
       if (first_dest_[i] != q) continue;
-      for (std::size_t k = 0; k < w; ++k) out[i * w + k] = back[s * w + k];
+      for (std::size_t k = 0; k < w; ++k) per_origin[i * w + k] = slots_[s * w + k];
     }
   }
-  return out;
 }
 
-std::vector<double> ParticleDistribution::route_by_id(const std::vector<std::int64_t>& ids,
-                                                      const std::vector<double>& values,
-                                                      int width) const {
+std::size_t ParticleDistribution::directory_slot(std::int64_t id) const {
+  // Fibonacci hashing: the high bits of id × 2^64/φ (consecutive ids spread over the table).
+  return static_cast<std::size_t>((static_cast<std::uint64_t>(id) * 0x9E3779B97F4A7C15ull) >>
+                                  (64 - directory_bits_));
+}
+
+void ParticleDistribution::route_by_id(const std::vector<std::int64_t>& ids,
+                                       const std::vector<double>& values, int width,
+                                       std::vector<double>& out) const {
   const std::size_t w = static_cast<std::size_t>(width);
   const std::size_t p = static_cast<std::size_t>(size_);
   if (values.size() != ids.size() * w)
     throw coupling::ProtocolError("particle distribution: " + std::to_string(values.size()) +
                                   " values for " + std::to_string(ids.size()) + " ids of width " +
                                   std::to_string(width));
+  per_rank_.resize(p);
   // Ids travel as doubles: exact up to 2^53 (LIGGGHTS tags are ints).
   // 1. Register the planned particles (id, origin index) with their directory rank.
-  std::vector<std::vector<double>> reg(p);
+  for (auto& b : per_rank_) b.clear();
   for (std::size_t i = 0; i < n_origin_; ++i) {
-    auto& b = reg[static_cast<std::size_t>(directory_rank(origin_id_[i], size_))];
+    auto& b = per_rank_[static_cast<std::size_t>(directory_rank(origin_id_[i], size_))];
     b.push_back(static_cast<double>(origin_id_[i]));
     b.push_back(static_cast<double>(i));
   }
-  std::vector<int> sc, so, rc, ro;
-  std::vector<double> flat = flatten(reg, sc, so);
-  const std::vector<double> registered = all_to_all(comm_, flat, sc, so, rc, ro);
-  std::unordered_map<std::int64_t, std::pair<int, double>> where;
-  long long bad = LLONG_MIN;  // largest unknown id reported
+  flatten(per_rank_, rsc_, rso_, flat_);
+  all_to_all(comm_, flat_, rsc_, rso_, rrc_, rro_, arrived_);
+  // The directory: an open-addressing hash table in a kept vector (std::unordered_map would
+  // allocate a node per particle per step; sorting costs more than hashing). Capacity: a power
+  // of two at least twice the entries. A second entry for an id is not stored (the first stays).
+  long long bad = LLONG_MIN;    // largest unknown id reported
   long long twice = LLONG_MIN;  // largest id planned twice
+  const std::size_t entries = arrived_.size() / 2;
+  int bits = 4;
+  while ((std::size_t{1} << bits) < 2 * entries) ++bits;
+  directory_bits_ = bits;
+  directory_.assign(std::size_t{1} << bits, Planned{0, -1, 0.0});
+  const std::size_t mask = directory_.size() - 1;
   for (int q = 0; q < size_; ++q) {
-    for (int j = ro[static_cast<std::size_t>(q)]; j < ro[static_cast<std::size_t>(q)] + rc[static_cast<std::size_t>(q)]; j += 2) {
-      const auto pid = static_cast<std::int64_t>(registered[static_cast<std::size_t>(j)]);
-      if (!where.emplace(pid, std::make_pair(q, registered[static_cast<std::size_t>(j) + 1])).second) {
-        twice = std::max<long long>(twice, pid);
-      }
+    const auto qq = static_cast<std::size_t>(q);
+    for (int j = rro_[qq]; j < rro_[qq] + rrc_[qq]; j += 2) {
+      const auto pid = static_cast<std::int64_t>(arrived_[static_cast<std::size_t>(j)]);
+      std::size_t h = directory_slot(pid);
+      while (directory_[h].rank >= 0 && directory_[h].id != pid) h = (h + 1) & mask;
+      if (directory_[h].rank >= 0) twice = std::max<long long>(twice, pid);
+      else directory_[h] = {pid, q, arrived_[static_cast<std::size_t>(j) + 1]};
     }
   }
   // 2. Send the reports to the directory.
-  std::vector<std::vector<double>> rep(p);
+  for (auto& b : per_rank_) b.clear();
   for (std::size_t j = 0; j < ids.size(); ++j) {
-    auto& b = rep[static_cast<std::size_t>(directory_rank(ids[j], size_))];
+    auto& b = per_rank_[static_cast<std::size_t>(directory_rank(ids[j], size_))];
     b.push_back(static_cast<double>(ids[j]));
     b.insert(b.end(), values.begin() + static_cast<std::ptrdiff_t>(j * w),
              values.begin() + static_cast<std::ptrdiff_t>((j + 1) * w));
   }
-  flat = flatten(rep, sc, so);
-  const std::vector<double> reports = all_to_all(comm_, flat, sc, so, rc, ro);
+  flatten(per_rank_, rsc_, rso_, flat_);
+  all_to_all(comm_, flat_, rsc_, rso_, rrc_, rro_, arrived_);
   // 3. Forward each report to its particle's origin, in arrival order.
-  std::vector<std::vector<double>> fwd(p);
-  for (std::size_t j = 0; j < reports.size(); j += 1 + w) {
-    const auto pid = static_cast<std::int64_t>(reports[j]);
-    const auto it = where.find(pid);
-    if (it == where.end()) {
+  for (auto& b : per_rank_) b.clear();
+  for (std::size_t j = 0; j < arrived_.size(); j += 1 + w) {
+    const auto pid = static_cast<std::int64_t>(arrived_[j]);
+    std::size_t h = directory_slot(pid);
+    while (directory_[h].rank >= 0 && directory_[h].id != pid) h = (h + 1) & mask;
+    const Planned& it = directory_[h];
+    if (it.rank < 0) {
       bad = std::max<long long>(bad, pid);
       continue;
     }
-    auto& b = fwd[static_cast<std::size_t>(it->second.first)];
-    b.push_back(it->second.second);
-    b.insert(b.end(), reports.begin() + static_cast<std::ptrdiff_t>(j + 1),
-             reports.begin() + static_cast<std::ptrdiff_t>(j + 1 + w));
+    auto& b = per_rank_[static_cast<std::size_t>(it.rank)];
+    b.push_back(it.index);
+    b.insert(b.end(), arrived_.begin() + static_cast<std::ptrdiff_t>(j + 1),
+             arrived_.begin() + static_cast<std::ptrdiff_t>(j + 1 + w));
   }
   long long local[2] = {bad, twice}, global[2];
   MPI_Allreduce(local, global, 2, MPI_LONG_LONG, MPI_MAX, comm_);
@@ -304,15 +332,14 @@ std::vector<double> ParticleDistribution::route_by_id(const std::vector<std::int
   if (bad_all != LLONG_MIN)
     throw coupling::ProtocolError("momentum for particle id " + std::to_string(bad_all) +
                                   ", which was not in the coupling step's state");
-  flat = flatten(fwd, sc, so);
-  const std::vector<double> arrived = all_to_all(comm_, flat, sc, so, rc, ro);
+  flatten(per_rank_, rsc_, rso_, flat_);
+  all_to_all(comm_, flat_, rsc_, rso_, rrc_, rro_, arrived_);
   // Zero, then += in arrival order (the socket source sums a reply the same way).
-  std::vector<double> out(n_origin_ * w, 0.0);
-  for (std::size_t j = 0; j < arrived.size(); j += 1 + w) {
-    const auto i = static_cast<std::size_t>(arrived[j]);
-    for (std::size_t k = 0; k < w; ++k) out[i * w + k] += arrived[j + 1 + k];
+  out.assign(n_origin_ * w, 0.0);
+  for (std::size_t j = 0; j < arrived_.size(); j += 1 + w) {
+    const auto i = static_cast<std::size_t>(arrived_[j]);
+    for (std::size_t k = 0; k < w; ++k) out[i * w + k] += arrived_[j + 1 + k];
   }
-  return out;
 }
 
 }  // namespace foam

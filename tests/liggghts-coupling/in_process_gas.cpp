@@ -99,14 +99,15 @@ class UniformGasInProcess final : public pcdd::liggghts::CfdInProcess {
     return agreed;
   }
 
-  pcdd::coupling::FluidAtParticles advance(const pcdd::coupling::ParticleState& local) override {
+  void advance(const pcdd::coupling::ParticleState& local,
+               pcdd::coupling::FluidAtParticles& out) override {
     ++advances_;
     if (advances_ == throw_at_ && (throw_rank_ < 0 || throw_rank_ == rank_))
       throw pcdd::coupling::CouplingError("uniform gas (in-process test): advance() fails at "
                                           "coupling step " + std::to_string(advances_) +
                                           " on rank " + std::to_string(rank_) +
                                           " (--advance-throws)");
-    return gas_.gas_at(local);
+    out = gas_.gas_at(local);
   }
 
   void exchanged(const pcdd::coupling::ExchangedMomentum& local) override {

@@ -105,7 +105,8 @@ TEST(ParticleDistribution, CopiesGoWhereTheParticleOverlapsAndSumsCombine) {
   std::vector<double> packed;
   for (std::size_t i = 0; i < n; ++i)
     packed.insert(packed.end(), {p.x[3 * i], p.x[3 * i + 1], p.r[i], double(p.id[i]), 1.0 + i});
-  const std::vector<double> copies = dist.forward(packed, 5);
+  std::vector<double> copies;
+  dist.forward(packed, 5, copies);
   ASSERT_EQ(copies.size(), 5 * dist.copies());
   long primaries = 0;
   for (std::size_t c = 0; c < dist.copies(); ++c) {
@@ -146,7 +147,8 @@ TEST(ParticleDistribution, CopiesGoWhereTheParticleOverlapsAndSumsCombine) {
   // Back to the origin from the primary copy, in the DEM's order.
   std::vector<double> tag(dist.copies());
   for (std::size_t c = 0; c < dist.copies(); ++c) tag[c] = copies[5 * c + 3];
-  const std::vector<double> back = dist.from_primary(tag, 1);
+  std::vector<double> back;
+  dist.from_primary(tag, 1, back);
   ASSERT_EQ(back.size(), n);
   for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(back[i], double(p.id[i]));
 }
@@ -160,13 +162,16 @@ TEST(ParticleDistribution, OneRankIsTheIdentityBitForBit) {
   std::vector<double> v;
   for (std::size_t i = 0; i < p.r.size(); ++i) v.push_back(std::sqrt(2.0 + i) * -1e-3);
   v[1] = -0.0;  // a negative zero stays one (a sum starting from 0 would make it +0)
-  const std::vector<double> f = dist.forward(v, 1);
+  std::vector<double> f;
+  dist.forward(v, 1, f);
   EXPECT_EQ(f, v);
   std::vector<double> c = v;
   dist.combine(c.data(), c.size(), 1);
   EXPECT_EQ(c, v);
   EXPECT_TRUE(std::signbit(c[1]));
-  EXPECT_EQ(dist.from_primary(v, 1), v);
+  std::vector<double> back;
+  dist.from_primary(v, 1, back);
+  EXPECT_EQ(back, v);
   for (std::size_t i = 0; i < p.r.size(); ++i) EXPECT_TRUE(dist.primary(i));
 }
 
@@ -202,7 +207,8 @@ TEST(ParticleDistribution, ImpulsesFindTheirParticleAfterMigration) {
       values.insert(values.end(), {double(q.id[i]), 1.0, -2.0});
     }
   }
-  const std::vector<double> got = dist.route_by_id(ids, values, 3);
+  std::vector<double> got;
+  dist.route_by_id(ids, values, 3, got);
   ASSERT_EQ(got.size(), 3 * p.id.size());
   for (std::size_t i = 0; i < p.id.size(); ++i) {
     const double times = p.id[i] % 2 == 0 ? 2.0 : 1.0;
@@ -218,7 +224,8 @@ TEST(ParticleDistribution, ImpulsesFindTheirParticleAfterMigration) {
     bad_values = {1.0, 2.0, 3.0};
   }
   try {
-    dist.route_by_id(bad_ids, bad_values, 3);
+    std::vector<double> bad_got;
+    dist.route_by_id(bad_ids, bad_values, 3, bad_got);
     ADD_FAILURE() << "no error for an unknown id on rank " << rank();
   } catch (const pcdd::coupling::ProtocolError& e) {
     EXPECT_NE(std::string(e.what()).find("particle id 77"), std::string::npos) << e.what();
@@ -293,8 +300,9 @@ TEST(InProcessParticleSource, CoupledStepsReturnGasInTheDemsOrder) {
 
   const DemParticles p = dem_particles(rank());
   const pcdd::coupling::ParticleState s = state_of(p);
+  pcdd::coupling::FluidAtParticles f;  // kept over the steps, as the fix keeps its reply
   for (int step = 0; step < 2; ++step) {
-    const pcdd::coupling::FluidAtParticles f = src.advance(s);
+    src.advance(s, f);
     ASSERT_EQ(f.size(), s.size());
     EXPECT_EQ(f.id, s.id);
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -320,7 +328,7 @@ TEST(InProcessParticleSource, CoupledStepsReturnGasInTheDemsOrder) {
   EXPECT_EQ(src.coupling_steps(), 2);
   // A third step: past the gas run's end, an error naming the step and endTime on all ranks.
   try {
-    src.advance(s);
+    src.advance(s, f);
     ADD_FAILURE() << "no error for a step past endTime";
   } catch (const pcdd::coupling::CouplingError& e) {
     const std::string what = e.what();
@@ -337,7 +345,8 @@ TEST(InProcessParticleSource, HandshakeMismatchNamesTheField) {
   } catch (const pcdd::coupling::HandshakeMismatch& e) {
     EXPECT_EQ(e.field(), "drag_law");
   }
-  EXPECT_THROW(src.advance(state_of(dem_particles(rank()))), pcdd::coupling::ProtocolError);
+  pcdd::coupling::FluidAtParticles f;
+  EXPECT_THROW(src.advance(state_of(dem_particles(rank())), f), pcdd::coupling::ProtocolError);
 }
 
 TEST(InProcessParticleSource, NonIntegerStepRatioIsRefused) {

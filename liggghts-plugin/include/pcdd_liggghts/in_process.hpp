@@ -7,7 +7,7 @@
 //   solver:  lmp = new LAMMPS(argc, argv, dem_comm); register_styles(lmp);
 //            attach_in_process_cfd(lmp, &cfd); lmp->input->file("in.dem"); delete lmp;
 //   DEM run: fix coupling/pcdd at the start of each coupling step calls cfd.advance() with
-//            THIS RANK's particles, which runs one gas step and returns the gas data at those
+//            THIS RANK's particles, which runs one gas step and fills in the gas data at those
 //            particles; after n DEM steps it calls cfd.exchanged() with the impulses; at the
 //            end of the fix, cfd.finalize().
 //
@@ -57,8 +57,11 @@ class CfdInProcess {
   // start_time is step number x Δt_DEM; a CFD side that sets its own gets the start-time check.
   virtual coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) = 0;
   // One coupling step: this rank's particles at the start of the step (ids, x, v, d, ε_i).
-  // The gas advances by Δt_CFD; returns β, u and ∇p for the SAME particles in the SAME order.
-  virtual coupling::FluidAtParticles advance(const coupling::ParticleState& local) = 0;
+  // The gas advances by Δt_CFD; `out` gets β, u and ∇p (and the ids) for the SAME particles in
+  // the SAME order, every field overwritten. The caller keeps `out` from step to step, so that
+  // its storage is reused (a coupling step allocates nothing once the sizes have been seen);
+  // after a throw its contents are unspecified.
+  virtual void advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) = 0;
   // After the step's n DEM steps: the drag impulse each of this rank's particles received,
   // including particles deleted during the step (ids in any order).
   virtual void exchanged(const coupling::ExchangedMomentum& local) = 0;

@@ -64,7 +64,7 @@ class InProcessParticleSource final : public ParticleSource, public liggghts::Cf
 
   // liggghts::CfdInProcess (called by the DEM)
   coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) override;
-  coupling::FluidAtParticles advance(const coupling::ParticleState& local) override;
+  void advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) override;
   void exchanged(const coupling::ExchangedMomentum& local) override;
   void finalize() override { finalized_ = true; }
   void abort(const std::string& why) noexcept override;
@@ -91,6 +91,11 @@ class InProcessParticleSource final : public ParticleSource, public liggghts::Cf
   ParticleSet set_;                      // copies on this rank
   GasAtParticles gas_;                   // per copy, from receive()
   std::vector<Vec3> impulse_;            // per copy
+  // Per-step buffers, members so that each coupling step reuses their storage.
+  std::vector<double> radius_;      // per origin: d / 2
+  std::vector<double> packed_;      // per origin: kStateFields numbers (x, v, d, ε)
+  std::vector<double> per_copy_;    // the state, then β u ∇p, then the impulses, per copy
+  std::vector<double> per_origin_;  // β u ∇p, then the impulses, per origin
 };
 
 }  // namespace foam

@@ -23,6 +23,11 @@
 //
 // All calls are collective over the communicator; errors (an id not in the planned set) are
 // agreed on collectively and thrown on every rank as pcdd::coupling::ProtocolError.
+//
+// Called every coupling step, so nothing allocates once the sizes have been seen: results go
+// into caller-owned vectors (resized, storage kept), and the send/receive and bookkeeping
+// buffers are members (mutable: scratch of const calls, so one object must not be used from
+// two threads at once — every call is an MPI collective anyway).
 #include <mpi.h>
 
 #include <cstddef>
@@ -56,14 +61,18 @@ class ParticleDistribution final : public DistributedParticles {
   std::size_t origins() const { return n_origin_; }  // this rank's particles in plan()
   std::size_t copies() const { return n_copy_; }     // copies held by this rank
 
-  std::vector<double> forward(const std::vector<double>& per_origin, int width) const;
+  // The outputs (per_copy, per_origin, out) are resized and overwritten; each may be the same
+  // vector as the call's input.
+  void forward(const std::vector<double>& per_origin, int width,
+               std::vector<double>& per_copy) const;
   void combine(double* per_copy, std::size_t n_copies, int width) const override;
   bool primary(std::size_t copy) const override { return primary_[copy] != 0; }
-  std::vector<double> from_primary(const std::vector<double>& per_copy, int width) const;
-  // ids: the particles reported on this rank, values: width numbers each. Returns width
-  // numbers per origin particle of the last plan(), zero for particles nobody reported.
-  std::vector<double> route_by_id(const std::vector<std::int64_t>& ids,
-                                  const std::vector<double>& values, int width) const;
+  void from_primary(const std::vector<double>& per_copy, int width,
+                    std::vector<double>& per_origin) const;
+  // ids: the particles reported on this rank, values: width numbers each. out: width numbers
+  // per origin particle of the last plan(), zero for particles nobody reported.
+  void route_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+                   int width, std::vector<double>& out) const;
 
   // Whether any rank says true (to agree on an error before throwing on every rank).
   bool any(bool local) const;
@@ -72,10 +81,26 @@ class ParticleDistribution final : public DistributedParticles {
   int size() const { return size_; }
 
  private:
-  // Origin -> copies: block r of the send buffer holds send_index_[send_offset_[r] ...].
-  std::vector<double> to_copies(const std::vector<double>& per_origin, int width) const;
-  // Copies -> origin: per (destination rank, slot) in send order.
-  std::vector<double> to_origins(const double* per_copy, int width) const;
+  // Origin -> copies in two halves, so that the destination may be the source: pack_copies
+  // fills send_ (block r holds send_index_[send_offset_[r] ...]), send_copies delivers it into
+  // per_copy (n_copy_ × width numbers).
+  void pack_copies(const double* per_origin, int width) const;
+  void send_copies(int width, double* per_copy) const;
+  // Copies -> origin: into slots (send_index_.size() × width), per (destination rank, slot) in
+  // send order. per_copy must not overlap slots.
+  void to_origins(const double* per_copy, int width, double* slots) const;
+  // The plan's counts and offsets times width (copies <-> origins, in the given direction).
+  void scale_layout(bool to_copies, int width) const;
+
+  // One directory entry of route_by_id: a planned particle, the rank that planned it and its
+  // index there; rank -1 = an empty slot.
+  struct Planned {
+    std::int64_t id;
+    int rank;
+    double index;
+  };
+  // The directory slot where the search for id starts.
+  std::size_t directory_slot(std::int64_t id) const;
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1, dims_ = 3;
@@ -87,6 +112,21 @@ class ParticleDistribution final : public DistributedParticles {
   std::vector<std::size_t> send_index_;        // origin index of each sent slot
   std::vector<int> first_dest_;                // per origin: its primary copy's rank
   std::vector<char> primary_;                  // per copy
+
+  // Scratch kept between calls (see the top). plan():
+  std::vector<std::vector<std::size_t>> plan_to_;  // per destination rank: origin indices
+  std::vector<double> plan_flags_, plan_got_;
+  // forward/combine/from_primary:
+  mutable std::vector<double> send_;                   // packed for the copies
+  mutable std::vector<double> slots_, total_;          // per sent slot / per origin
+  mutable std::vector<char> seen_;                     // per origin
+  mutable std::vector<int> wsc_, wso_, wrc_, wro_;     // scaled layout
+  // route_by_id:
+  mutable std::vector<std::vector<double>> per_rank_;  // outgoing, one block per rank
+  mutable std::vector<double> flat_, arrived_;
+  mutable std::vector<int> rsc_, rso_, rrc_, rro_;
+  mutable std::vector<Planned> directory_;             // hash table, 2^directory_bits_ slots
+  mutable int directory_bits_ = 4;
 };
 
 }  // namespace foam
