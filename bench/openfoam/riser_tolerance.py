@@ -131,17 +131,9 @@ def make_case(work, name, setting, nsteps, seed, coupled):
     return case
 
 
-def wait_rusage(proc, timeout):
-    t0 = time.time()
-    while True:
-        pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            proc.returncode = os.waitstatus_to_exitcode(status)
-            return proc.returncode, ru.ru_utime + ru.ru_stime
-        if time.time() - t0 > timeout:
-            proc.kill()
-            fail(f"{proc.args[0]} timed out after {timeout} s")
-        time.sleep(0.02)
+# Waits for a process and returns (exit code, its CPU seconds): the coupled bench's helper.
+sys.path.insert(0, os.path.join(HERE, "..", "coupled"))
+from run_bench import wait_rusage  # noqa: E402
 
 
 def run_case(case, build, nsteps, coupled, perf=False):
