@@ -179,25 +179,49 @@ vector stepGasLoss(Zero);
 vector stepCorrectionReturned(Zero);
 vector cumulativeParticleImpulse(Zero);
 autoPtr<OFstream> momentumFile;
+// A resumed run (start time > 0) continues the record files of the run it resumes: their lines
+// before its start are kept and the cumulative momentum columns go on from the last kept line
+// (resumed_record.hpp); a fresh run starts them anew.
+const scalar recordKeepBelow = runTime.value() + 0.5*runTime.deltaTValue();
+const bool recordResume = runTime.value() > 0;
 if (particleSource && particleSource->impulse_received() && Pstream::master())
 {
     mkDir(runTime.globalPath()/"postProcessing"/"pcddFoam");
-    momentumFile.reset
-    (
-        new OFstream
-        (
-            runTime.globalPath()/"postProcessing"/"pcddFoam"/"momentumExchange.dat"
-        )
-    );
+    const fileName path =
+        runTime.globalPath()/"postProcessing"/"pcddFoam"/"momentumExchange.dat";
+    const ::pcdd::foam::ResumedRecord earlier = recordResume
+        ? ::pcdd::foam::read_resumed_record(path, recordKeepBelow)
+        : ::pcdd::foam::ResumedRecord();
+    momentumFile.reset(new OFstream(path));
     momentumFile().precision(17);
-    momentumFile()
-        << "# Momentum exchange per gas step [N s], x y z each:" << nl
-        << "# time  gasLoss  particleImpulse  correctionReturned"
-        << "  cumulativeGasLoss  cumulativeParticleImpulse"
-        << "  cumulativeDifference  pendingCorrection" << nl
-        << "# gasLoss = what the momentum equation's drag terms removed from the gas"
-        << " (implicit drag minus the returned correction); cumulativeDifference ="
-        << " pendingCorrection to round-off" << nl;
+    if (earlier.lines.empty())
+    {
+        momentumFile()
+            << "# Momentum exchange per gas step [N s], x y z each:" << nl
+            << "# time  gasLoss  particleImpulse  correctionReturned"
+            << "  cumulativeGasLoss  cumulativeParticleImpulse"
+            << "  cumulativeDifference  pendingCorrection" << nl
+            << "# gasLoss = what the momentum equation's drag terms removed from the gas"
+            << " (implicit drag minus the returned correction); cumulativeDifference ="
+            << " pendingCorrection to round-off" << nl;
+    }
+    for (const std::string& line : earlier.lines)
+    {
+        momentumFile().stdStream() << line << '\n';
+    }
+    // Columns: time, then 7 vectors (gasLoss, particleImpulse, correctionReturned,
+    // cumulativeGasLoss, cumulativeParticleImpulse, cumulativeDifference, pending).
+    const std::vector<double>& last = earlier.last_row;
+    if (last.size() == 22)
+    {
+        cumulativeGasLoss = vector(last[10], last[11], last[12]);
+        cumulativeParticleImpulse = vector(last[13], last[14], last[15]);
+    }
+    else if (recordResume)
+    {
+        Info<< "pcddFoam: no momentum records before t = " << runTime.value() << " in "
+            << path << ": its cumulative columns count from this run's start" << endl;
+    }
 }
 
 // Conservation record (master only): drag and solid volume sums per step.
@@ -206,17 +230,22 @@ autoPtr<OFstream> conservationFile;
 if (Pstream::master())
 {
     mkDir(runTime.globalPath()/"postProcessing"/"pcddFoam");
-    conservationFile.reset
-    (
-        new OFstream
-        (
-            runTime.globalPath()/"postProcessing"/"pcddFoam"/"conservation.dat"
-        )
-    );
+    const fileName path = runTime.globalPath()/"postProcessing"/"pcddFoam"/"conservation.dat";
+    const ::pcdd::foam::ResumedRecord earlier = recordResume
+        ? ::pcdd::foam::read_resumed_record(path, recordKeepBelow)
+        : ::pcdd::foam::ResumedRecord();
+    conservationFile.reset(new OFstream(path));
     conservationFile().precision(17);
-    conservationFile()
-        << "# time  sumF_particles(x y z) [N]  sumF_momentumEqn(x y z) [N]"
-        << "  sumF_deposited(x y z) [N]  solidVolume_particles [m^3]"
-        << "  solidVolume_porosityField [m^3]  clampedCells" << nl;
+    if (earlier.lines.empty())
+    {
+        conservationFile()
+            << "# time  sumF_particles(x y z) [N]  sumF_momentumEqn(x y z) [N]"
+            << "  sumF_deposited(x y z) [N]  solidVolume_particles [m^3]"
+            << "  solidVolume_porosityField [m^3]  clampedCells" << nl;
+    }
+    for (const std::string& line : earlier.lines)
+    {
+        conservationFile().stdStream() << line << '\n';
+    }
 }
 

@@ -36,6 +36,7 @@ Description
 #include "pcdd/foam/in_process_particle_source.hpp"
 #include "pcdd/foam/liggghts_in_process.hpp"
 #include "pcdd/foam/fp_traps.hpp"
+#include "pcdd/foam/resumed_record.hpp"
 #include "pcdd/errors.hpp"
 
 int main(int argc, char *argv[])

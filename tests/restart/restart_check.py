@@ -7,7 +7,8 @@ particleSource inProcess), a small quasi-2D riser (tests/restart/case, in.restar
          (DEM read_restart, gas startFrom latestTime).
 The two must be bitwise equal after t1: every particle dump (%.17g), every gas field file of every
 written time (binary), the riser/feed flux file, the particle and waiting counts, and the gas
-side's per-step records (drag sums, momentum exchange per step). The independent reference is the
+side's record files (drag sums and momentum exchange per step, whole: the resumed run continues
+them). The independent reference is the
 uninterrupted run itself. See doc/restart.md.
 
 usage: restart_check.py TRANSPORT PORO_SOURCE CONTACTS CASE DEM_INPUT WORKDIR PCDDFOAM PCDD_LIGGGHTS
@@ -318,16 +319,15 @@ def main():
                 a = os.path.join(root, n)
                 compare_files(a, os.path.join(split, os.path.relpath(a, full)), f"gas time {t}", mismatches)
                 gas_files += 1
-    # Gas side per-step records after t1 (the cumulative columns restart from zero: per-step only).
+    # Gas side per-step records: the resumed run continues the first leg's files (lines before
+    # t1 kept, cumulative columns going on), so the whole files must equal the uninterrupted run's.
     pp_full = os.path.join(full, "postProcessing", "pcddFoam")
     pp_split = os.path.join(split, "postProcessing", "pcddFoam")
-    cons_a, cons_b = (data_rows(os.path.join(p, "conservation.dat"), float(T1)) for p in (pp_full, pp_split))
-    if cons_a != cons_b or not cons_a:
-        mismatches.append(f"conservation.dat after t1: {len(cons_a)} vs {len(cons_b)} rows, not equal")
-    mom_a, mom_b = (data_rows(os.path.join(p, "momentumExchange.dat"), float(T1)) for p in (pp_full, pp_split))
-    per_step = lambda rows: [r[:10] for r in rows]  # time, gasLoss, particleImpulse, correctionReturned
-    if per_step(mom_a) != per_step(mom_b) or not mom_a:
-        mismatches.append("momentumExchange.dat per-step columns after t1 differ")
+    for name in ("conservation.dat", "momentumExchange.dat"):
+        compare_files(os.path.join(pp_full, name), os.path.join(pp_split, name), name, mismatches)
+    cons_a = data_rows(os.path.join(pp_full, "conservation.dat"), float(T1))
+    if not cons_a:
+        mismatches.append("conservation.dat: no records after t1")
 
     contacts = contacts_at(os.path.join(full, "post", f"dem_{T1_STEPS}.dump"))
     print(f"{contacts} particle contacts (overlaps) at t1")
