@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <unistd.h>
 #include <vector>
 
@@ -97,6 +98,19 @@ std::string protocol_error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "(no ProtocolError)";
+}
+
+// Both ends of a socket connection through `listener` (10 s time-outs): {client, server}.
+std::pair<std::unique_ptr<SocketTransport>, std::unique_ptr<SocketTransport>> connect_pair(
+    SocketListener& listener) {
+  SocketOptions opt;
+  opt.connect_timeout = 10;
+  opt.read_timeout = 10;
+  std::unique_ptr<SocketTransport> server;
+  std::thread acceptor([&] { server = listener.accept(opt); });
+  auto client = SocketTransport::connect(listener.endpoint(), opt);
+  acceptor.join();
+  return {std::move(client), std::move(server)};
 }
 
 }  // namespace
@@ -228,26 +242,14 @@ TEST(ReceiveInto, ParticipantRoundTripInProcess) {
 
 TEST(ReceiveInto, ParticipantRoundTripOverTcp) {
   SocketListener listener("tcp:127.0.0.1:0");
-  SocketOptions opt;
-  opt.connect_timeout = 10;
-  opt.read_timeout = 10;
-  std::unique_ptr<Transport> server;
-  std::thread acceptor([&] { server = listener.accept(opt); });
-  auto client = SocketTransport::connect(listener.endpoint(), opt);
-  acceptor.join();
+  auto [client, server] = connect_pair(listener);
   run_receive_into(std::move(client), std::move(server));
 }
 
 TEST(ReceiveInto, ParticipantRoundTripOverUnixSocket) {
   const std::string path = "/tmp/pcdd-receive-into-" + std::to_string(::getpid()) + ".sock";
   SocketListener listener("unix:" + path);
-  SocketOptions opt;
-  opt.connect_timeout = 10;
-  opt.read_timeout = 10;
-  std::unique_ptr<Transport> server;
-  std::thread acceptor([&] { server = listener.accept(opt); });
-  auto client = SocketTransport::connect("unix:" + path, opt);
-  acceptor.join();
+  auto [client, server] = connect_pair(listener);
   run_receive_into(std::move(client), std::move(server));
 }
 
@@ -256,13 +258,7 @@ TEST(ReceiveInto, ParticipantRoundTripOverUnixSocket) {
 // and the next small frame must not carry anything of it.
 TEST(ReceiveInto, SocketFramesOfAnySizeIntoAKeptFrame) {
   SocketListener listener("tcp:127.0.0.1:0");
-  SocketOptions opt;
-  opt.connect_timeout = 10;
-  opt.read_timeout = 10;
-  std::unique_ptr<SocketTransport> server;
-  std::thread acceptor([&] { server = listener.accept(opt); });
-  auto client = SocketTransport::connect(listener.endpoint(), opt);
-  acceptor.join();
+  auto [client, server] = connect_pair(listener);
   std::vector<std::vector<std::uint8_t>> payloads;
   for (std::size_t size : {std::size_t(24) << 20, std::size_t(3), std::size_t(0), std::size_t(1) << 20}) {
     std::vector<std::uint8_t> p(size);
