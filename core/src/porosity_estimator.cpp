@@ -22,11 +22,28 @@ void require_finite_vector(const std::string& name, const Eigen::Vector3d& v) {
   if (!v.allFinite()) throw InvalidArgument(name, "must be finite");
 }
 
-// Cells per support length. The candidates of a point are whole cells, trimmed per row to the
-// part of the support that can reach the row (porosity_pair_sums.inc): smaller cells follow
-// the support's circle (sphere) more closely but make more, shorter rows. Measured
-// (bench/core/README.md).
-constexpr int kCellsPerSupport = 2;
+// Cell edge. The pair sum gathers the candidates of a whole cell once (those within the
+// support of the cell's box) and runs every point of the cell over them
+// (porosity_pair_sums.inc): large cells gather more candidates per point, small ones pay the
+// gathering for fewer points. The edge is chosen for about kPointsPerCell points per cell at
+// the set's mean density, within [support / 3, support]. Measured (bench/core/README.md).
+constexpr double kPointsPerCell = 16.0;
+
+double cell_edge(const double* records, std::size_t m, int dim, std::size_t stride,
+                 double support) {
+  if (m == 0) return support;
+  double lo[3] = {records[0], records[1], dim == 3 ? records[2] : 0.0};
+  double hi[3] = {lo[0], lo[1], lo[2]};
+  for (std::size_t k = 0; k < m; ++k)
+    for (int a = 0; a < dim; ++a) {
+      lo[a] = std::min(lo[a], records[k * stride + a]);
+      hi[a] = std::max(hi[a], records[k * stride + a]);
+    }
+  double volume = 1.0;  // of the bounding box, each side at least one support
+  for (int a = 0; a < dim; ++a) volume *= std::max(hi[a] - lo[a], support);
+  const double edge = std::pow(kPointsPerCell * volume / static_cast<double>(m), 1.0 / dim);
+  return std::clamp(edge, support / 3.0, support);
+}
 
 detail::PairSumIsa to_detail(PorositySimd s) {
   switch (s) {
@@ -245,11 +262,12 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   const int dim = options_.dim;
   const std::size_t stride = static_cast<std::size_t>(dim) + 1;
   const std::size_t m = work_.points.size() / stride;
-  // Cells of edge >= support / kCellsPerSupport; the 1e-9 margin keeps every pair closer
-  // than the support within `reach` cells of each other despite rounding in the binning.
+  // The 1e-9 margin keeps every pair closer than the support within `reach` cells of each
+  // other despite rounding in the binning.
   const double s = support();
   CellList& cells = work_.cells;
-  cells.build(work_.points.data(), m, dim, s / kCellsPerSupport * (1.0 + 1e-9), stride);
+  cells.build(work_.points.data(), m, dim,
+              cell_edge(work_.points.data(), m, dim, stride, s) * (1.0 + 1e-9), stride);
   const double edge = cells.cell_size();
   const long reach = static_cast<long>(std::ceil(s / edge));
   // Rounding margin for the trimmed ranges: far above the rounding of (x − lo)/edge for any
@@ -352,6 +370,9 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   in.row_count = work_.rows.size();
   in.full_rows = work_.full_rows.data();
   in.full_row_count = work_.full_rows.size();
+  in.far = far;
+  in.scratch = &work_.candidates;
+  in.scratch_index = &work_.candidate_index;
   detail::pair_sums(to_detail(simd_), dim, in);
 
   // Back to input order; only the evaluated particles are returned.

@@ -7,7 +7,10 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 #include <cstddef>
 #include <cstdint>
 
@@ -34,6 +37,10 @@ struct Scalar {
   static bool none(mask m) { return !m; }
   static vec select(mask m, vec v) { return m ? v : 0.0; }
   static double sum(vec v) { return v; }
+  // Packing: the lanes where m is set, in order, to dst (which has room for L values).
+  static unsigned count(mask m) { return m ? 1u : 0u; }
+  static void compress_store(double* dst, mask, vec v) { *dst = v; }
+  static void compress_index(std::uint32_t* dst, mask, std::uint32_t j) { *dst = j; }
 };
 using V = Scalar;
 #include "porosity_pair_sums.inc"
@@ -49,6 +56,22 @@ namespace avx2 {
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 namespace {
+// For each 4-bit lane mask, the 32-bit permutation that moves the selected doubles to the front.
+struct CompressTable {
+  alignas(32) std::int32_t perm[16][8];
+  constexpr CompressTable() : perm{} {
+    for (int k = 0; k < 16; ++k) {
+      int out = 0;
+      for (int l = 0; l < 4; ++l)
+        if (k & (1 << l)) {
+          perm[k][out++] = 2 * l;
+          perm[k][out++] = 2 * l + 1;
+        }
+      while (out < 8) perm[k][out++] = 0;
+    }
+  }
+};
+constexpr CompressTable kCompress{};
 struct V256 {
   using vec = __m256d;
   using mask = __m256d;  // all-ones lanes where true
@@ -78,6 +101,22 @@ struct V256 {
   static double sum(vec v) {
     const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
     return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+  }
+  static unsigned count(mask m) {
+    return static_cast<unsigned>(__builtin_popcount(_mm256_movemask_pd(m)));
+  }
+  static void compress_store(double* dst, mask m, vec v) {
+    const __m256i perm = _mm256_load_si256(
+        reinterpret_cast<const __m256i*>(kCompress.perm[_mm256_movemask_pd(m)]));
+    _mm256_storeu_pd(dst, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), perm)));
+  }
+  static void compress_index(std::uint32_t* dst, mask m, std::uint32_t j) {
+    const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(m));
+    unsigned out = 0;
+    for (unsigned l = 0; l < 4; ++l) {
+      dst[out] = j + l;
+      out += (bits >> l) & 1u;
+    }
   }
 };
 using V = V256;
@@ -123,6 +162,19 @@ struct V512 {
                                       _mm512_maskz_extractf64x4_pd(0xFF, v, 1));
     const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
     return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+  }
+  static unsigned count(mask m) { return static_cast<unsigned>(__builtin_popcount(m)); }
+  // The register form of vcompresspd and one store: the memory form is slow on AMD cores.
+  static void compress_store(double* dst, mask m, vec v) {
+    _mm512_storeu_pd(dst, _mm512_maskz_compress_pd(m, v));
+  }
+  static void compress_index(std::uint32_t* dst, mask m, std::uint32_t j) {
+    alignas(64) static constexpr std::int32_t kIota[16] = {0, 1, 2,  3,  4,  5,  6,  7,
+                                                           8, 9, 10, 11, 12, 13, 14, 15};
+    const __m512i lane = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j)),
+                                          _mm512_load_si512(kIota));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst),
+                        _mm512_maskz_extracti64x4_epi64(0xFF, _mm512_maskz_compress_epi32(m, lane), 0));
   }
 };
 using V = V512;

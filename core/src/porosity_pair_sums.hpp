@@ -38,6 +38,9 @@ struct PairSumInput {
   std::size_t row_count = 0;
   const ForwardRow* full_rows = nullptr;  // every row of the support, for passive points
   std::size_t full_row_count = 0;
+  double far = 0.0;  // a coordinate outside every support, for padding
+  std::vector<double>* scratch = nullptr;  // candidate buffers, kept between calls
+  std::vector<std::uint32_t>* scratch_index = nullptr;
 };
 
 constexpr std::size_t kPairSumPadding = 8;

@@ -9,15 +9,22 @@
 //     and added to both ends;
 //   * passive points are visited from each active point over its whole support and added to
 //     that point only; passive–passive pairs are never visited.
-// For an active point i in cell (cx, cy, cz) the active candidates are
-//   * its own row of cells (cy, cz): the points after i, up to the cell holding x_i + w_own;
-//   * each forward row (dy, dz): the cells holding [x_i − w, x_i + w], w the half-width of the
-//     support that can reach that row (ForwardRow::half_width);
-// and the passive candidates of every row of the full support (full_rows) whose cells near
-// x_i hold passive points (near_passive). The points of a row's cell range
-// are contiguous in cell order (x runs fastest), so a run of candidates is read as whole
-// vectors: squared distances first, then the kernel on every lane, zeroed where the candidate
-// is outside the support or past the end of the run.
+// The work goes cell by cell. For a cell (cx, cy, cz) the active candidates are its own
+// points, then the rest of its row of cells (cy, cz) up to the cell holding the box's right
+// edge + the support, then each forward row (dy, dz) over the cells holding
+// [x0 − w, x1 + w] ([x0, x1] the cell's x range, w the half-width of the support that can
+// reach that row, ForwardRow::half_width); the passive candidates come from every row of the
+// full support (full_rows) whose cells near the cell hold passive points (near_passive). The
+// points of a row's cell range are contiguous in cell order (x runs fastest), so they are
+// read as whole vectors; those within the support of the cell's box are packed into one
+// buffer, end to end:
+//   * the row ranges, the packing and the loop trip counts are paid once per cell instead of
+//     once per point, and partial vectors occur once per cell and set instead of at both
+//     ends of every row's run;
+//   * the buffer starts with the cell's own points: point p of the cell reads from p + 1 on
+//     (pairs once); the partners' sums go into the buffer and are added back after the cell.
+// Each point then computes the squared distance to every candidate, and the kernel on every
+// lane, zeroed where the candidate is outside the support.
 template <int D>
 void pair_sums_impl(const PairSumInput& in) {
   const CellList& cells = *in.cells;
@@ -39,6 +46,12 @@ void pair_sums_impl(const PairSumInput& in) {
   const long nz = D == 3 ? static_cast<long>(n[2]) : 1;
   const double h = in.h;
   const double support = 3.0 * h;
+  const double edge = cells.cell_size();
+  const auto& lo = cells.lower_corner();
+  const double tol = in.own_half_width - support;  // the rounding margin
+  // A candidate is kept when its distance to the cell's box (grown by the margin) is below
+  // the support (grown by the margin): every pair inside the support passes.
+  const typename V::vec vkeep2 = V::set1((support + tol) * (support + tol));
   const typename V::vec s2 = V::set1(support * support);
   const typename V::vec inv_h = V::set1(1.0 / h);
   const typename V::vec one = V::set1(1.0), two = V::set1(2.0), three = V::set1(3.0);
@@ -48,8 +61,8 @@ void pair_sums_impl(const PairSumInput& in) {
   const std::size_t nrows = in.row_count;
   const ForwardRow* full_rows = in.full_rows;
   const std::size_t nfull = in.full_row_count;
+  const double far = in.far;
 
-  // Quintic kernel shape w(q) on every lane, q = r / h (DESIGN §1.1).
   auto kernel = [&](typename V::vec r2) {
     const typename V::vec q = V::mul(V::sqrt(r2), inv_h);
     const typename V::vec a = V::sub(three, q);
@@ -62,79 +75,178 @@ void pair_sums_impl(const PairSumInput& in) {
     return V::fmadd(fifteen, c5, V::fmadd(minus6, b5, a5));
   };
 
+  std::vector<double>& buf = *in.scratch;
+  std::vector<std::uint32_t>& index_store = *in.scratch_index;
+  std::uint32_t* bidx = nullptr;
+  std::size_t cap = 0;
+  double *bx = nullptr, *by = nullptr, *bz = nullptr, *bw = nullptr, *ba = nullptr;
+  // Room for `need` candidates in each of the five blocks (contents not kept).
+  auto reserve = [&](std::size_t need) {
+    if (need <= cap) return;
+    cap = (need + 7) / 8 * 8;
+    buf.resize(5 * cap + 8);
+    index_store.resize(cap);
+    bidx = index_store.data();
+    const std::size_t mis = (reinterpret_cast<std::uintptr_t>(buf.data()) / sizeof(double)) % 8;
+    double* base = buf.data() + (mis == 0 ? 0 : 8 - mis);
+    bx = base;
+    by = base + cap;
+    bz = base + 2 * cap;
+    bw = base + 3 * cap;
+    ba = base + 4 * cap;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> run_store(1 + nrows + nfull);
+  std::pair<std::size_t, std::size_t>* runs = run_store.data();
+
   for (long cz = 0; cz < nz; ++cz) {
     for (long cy = 0; cy < ny; ++cy) {
       for (long cx = 0; cx < nx; ++cx) {
         const std::size_t c = cells.index(cx, cy, cz);
         const std::size_t first = start[c], last = start[c + 1];
-        for (std::size_t i = first; i < last; ++i) {
-          const double xi = X[i], yi = Y[i], zi = D == 3 ? Z[i] : 0.0, wi = Wt[i];
-          const typename V::vec vx = V::set1(xi), vy = V::set1(yi), vwi = V::set1(wi);
-          const typename V::vec vz = V::set1(zi);
+        if (first == last) continue;
+        // The cell's box, grown by the margin.
+        const double bx0 = lo[0] + static_cast<double>(cx) * edge - tol;
+        const double bx1 = bx0 + edge + 2.0 * tol;
+        const double by0 = lo[1] + static_cast<double>(cy) * edge - tol;
+        const double by1 = by0 + edge + 2.0 * tol;
+        const double bz0 = D == 3 ? lo[2] + static_cast<double>(cz) * edge - tol : 0.0;
+        const double bz1 = bz0 + edge + 2.0 * tol;
+        // The runs of candidates: the rest of the own row, the forward rows (evaluated
+        // points), then every row of the support (contributing-only points).
+        std::size_t nrun = 0, total = last - first;
+        const std::size_t own_end =
+            start[cells.index(cells.cell_coordinate(0, bx1 + in.own_half_width), cy, cz) + 1];
+        runs[nrun++] = {last, own_end};
+        total += own_end - last;
+        for (std::size_t r = 0; r < nrows; ++r) {
+          const long y = cy + rows[r].dy, z = cz + rows[r].dz;
+          if (y < 0 || y >= ny || z >= nz) continue;
+          const double w = rows[r].half_width;
+          const std::size_t b = start[cells.index(cells.cell_coordinate(0, bx0 - w), y, z)];
+          const std::size_t e = start[cells.index(cells.cell_coordinate(0, bx1 + w), y, z) + 1];
+          runs[nrun++] = {b, e};
+          total += e - b;
+        }
+        const std::size_t nrun_active = nrun;
+        if (any_passive) {
+          for (std::size_t r = 0; r < nfull; ++r) {
+            const long y = cy + full_rows[r].dy, z = cz + full_rows[r].dz;
+            if (y < 0 || y >= ny || z < 0 || z >= nz) continue;
+            if (!near_passive[cells.index(cx, y, z)]) continue;
+            const double w = full_rows[r].half_width;
+            const std::size_t b = pstart[cells.index(cells.cell_coordinate(0, bx0 - w), y, z)];
+            const std::size_t e =
+                pstart[cells.index(cells.cell_coordinate(0, bx1 + w), y, z) + 1];
+            runs[nrun++] = {b, e};
+            total += e - b;
+          }
+        }
+        reserve(total + 2 * V::L);
+
+        std::size_t m = 0;  // candidates gathered
+        // Appends the points [b, e) of one set that can reach the box; for evaluated points
+        // (`active`) their index, for the sums to be written back.
+        const typename V::vec vbx0 = V::set1(bx0), vbx1 = V::set1(bx1);
+        const typename V::vec vby0 = V::set1(by0), vby1 = V::set1(by1);
+        const typename V::vec vbz0 = V::set1(bz0), vbz1 = V::set1(bz1);
+        auto gap = [&](typename V::vec v, typename V::vec b0, typename V::vec b1) {
+          return V::max(V::max(V::sub(b0, v), V::sub(v, b1)), zero);
+        };
+        // Whole vectors are read from b on (the sets are padded) and packed; lanes at or past
+        // e are dropped.
+        auto gather = [&](const double* x, const double* y, const double* z, const double* w,
+                          std::size_t b, std::size_t e, bool active) {
+          for (std::size_t j = b; j < e; j += V::L) {
+            const typename V::vec xv = V::load(x + j), yv = V::load(y + j);
+            const typename V::vec gx = gap(xv, vbx0, vbx1), gy = gap(yv, vby0, vby1);
+            typename V::vec d2 = V::fmadd(gy, gy, V::mul(gx, gx));
+            typename V::vec zv = zero;
+            if (D == 3) {
+              zv = V::load(z + j);
+              const typename V::vec gz = gap(zv, vbz0, vbz1);
+              d2 = V::fmadd(gz, gz, d2);
+            }
+            const typename V::mask keep = V::mask_and(V::less(d2, vkeep2), V::lanes(j, j, e));
+            V::compress_store(bx + m, keep, xv);
+            V::compress_store(by + m, keep, yv);
+            if (D == 3) V::compress_store(bz + m, keep, zv);
+            V::compress_store(bw + m, keep, V::load(w + j));
+            if (active) V::compress_index(bidx + m, keep, static_cast<std::uint32_t>(j));
+            m += V::count(keep);
+          }
+        };
+        auto pad = [&]() {  // to a whole vector, with points outside every support
+          while (m % V::L != 0) {
+            bx[m] = far;
+            by[m] = far;
+            if (D == 3) bz[m] = far;
+            bw[m] = 0.0;
+            bidx[m] = 0;
+            ++m;
+          }
+        };
+        // The own cell first, whole and unfiltered.
+        for (std::size_t j = first; j < last; ++j) {
+          bx[m] = X[j];
+          by[m] = Y[j];
+          if (D == 3) bz[m] = Z[j];
+          bw[m] = Wt[j];
+          bidx[m++] = static_cast<std::uint32_t>(j);
+        }
+        for (std::size_t r = 0; r < nrun_active; ++r)
+          gather(X, Y, Z, Wt, runs[r].first, runs[r].second, true);
+        const std::size_t n_act = m;
+        pad();
+        const std::size_t act_end = m;
+        for (std::size_t r = nrun_active; r < nrun; ++r)
+          gather(PX, PY, PZ, PWt, runs[r].first, runs[r].second, false);
+        pad();
+        std::fill(ba, ba + act_end, 0.0);
+        const std::size_t pas_end = m;
+
+        for (std::size_t p = 0; p < last - first; ++p) {
+          const double wi = bw[p];
+          const typename V::vec vx = V::set1(bx[p]), vy = V::set1(by[p]), vwi = V::set1(wi);
+          const typename V::vec vz = V::set1(D == 3 ? bz[p] : 0.0);
           typename V::vec part = zero;
-          auto squared_distance = [&](const double* x, const double* y, const double* z,
-                                      std::size_t j) {
-            const typename V::vec dx = V::sub(vx, V::load(x + j));
-            const typename V::vec dy = V::sub(vy, V::load(y + j));
+          auto squared_distance = [&](std::size_t j) {
+            const typename V::vec dx = V::sub(vx, V::load(bx + j));
+            const typename V::vec dy = V::sub(vy, V::load(by + j));
             typename V::vec r2 = V::mul(dx, dx);
             r2 = V::fmadd(dy, dy, r2);
             if (D == 3) {
-              const typename V::vec dz = V::sub(vz, V::load(z + j));
+              const typename V::vec dz = V::sub(vz, V::load(bz + j));
               r2 = V::fmadd(dz, dz, r2);
             }
             return r2;
           };
-          // Steps start at multiples of V::L (the arrays are aligned to whole vectors), lanes
-          // before b masked: then every load of A meets a store of the same address and size,
-          // which the CPU forwards. Unaligned steps that overlap the last particle's stores
-          // stall until those reach the cache (measured: bench/core/README.md).
-          auto run = [&](std::size_t b, std::size_t e) {
-            for (std::size_t j = b / V::L * V::L; j < e; j += V::L) {
-              const typename V::vec r2 = squared_distance(X, Y, Z, j);
-              const typename V::mask inside = V::mask_and(V::less(r2, s2), V::lanes(j, b, e));
-              // One lane: skip the square root and the kernel outside the support (vectors:
-              // never; the lanes are zeroed below).
-              if (V::none(inside)) continue;
-              const typename V::vec k = V::select(inside, kernel(r2));
-              part = V::fmadd(k, V::load(Wt + j), part);
-              V::store(A + j, V::fmadd(k, vwi, V::load(A + j)));
-            }
-          };
-          // Passive candidates add to i only: nothing is stored.
-          auto passive_run = [&](std::size_t b, std::size_t e) {
-            for (std::size_t j = b / V::L * V::L; j < e; j += V::L) {
-              const typename V::vec r2 = squared_distance(PX, PY, PZ, j);
-              const typename V::mask inside = V::mask_and(V::less(r2, s2), V::lanes(j, b, e));
-              if (V::none(inside)) continue;
-              part = V::fmadd(V::select(inside, kernel(r2)), V::load(PWt + j), part);
-            }
-          };
-          // Own row: the points after i, up to the cell of x_i + w_own.
-          const std::size_t own_end =
-              start[cells.index(cells.cell_coordinate(0, xi + in.own_half_width), cy, cz) + 1];
-          run(i + 1, own_end);
-          for (std::size_t r = 0; r < nrows; ++r) {
-            const long y = cy + rows[r].dy, z = cz + rows[r].dz;
-            if (y < 0 || y >= ny || z >= nz) continue;
-            const double w = rows[r].half_width;
-            const std::size_t b = start[cells.index(cells.cell_coordinate(0, xi - w), y, z)];
-            const std::size_t e = start[cells.index(cells.cell_coordinate(0, xi + w), y, z) + 1];
-            run(b, e);
+          std::size_t j = (p + 1) / V::L * V::L;
+          if (j < act_end) {  // the first step: lanes up to p masked
+            const typename V::vec r2 = squared_distance(j);
+            const typename V::mask inside =
+                V::mask_and(V::less(r2, s2), V::lanes(j, p + 1, act_end));
+            const typename V::vec k = V::select(inside, kernel(r2));
+            part = V::fmadd(k, V::load(bw + j), part);
+            V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
+            j += V::L;
           }
-          if (any_passive) {
-            for (std::size_t r = 0; r < nfull; ++r) {
-              const long y = cy + full_rows[r].dy, z = cz + full_rows[r].dz;
-              if (y < 0 || y >= ny || z < 0 || z >= nz) continue;
-              if (!near_passive[cells.index(cx, y, z)]) continue;
-              const double w = full_rows[r].half_width;
-              const std::size_t b = pstart[cells.index(cells.cell_coordinate(0, xi - w), y, z)];
-              const std::size_t e =
-                  pstart[cells.index(cells.cell_coordinate(0, xi + w), y, z) + 1];
-              passive_run(b, e);
-            }
+          for (; j < act_end; j += V::L) {
+            const typename V::vec r2 = squared_distance(j);
+            const typename V::mask inside = V::less(r2, s2);
+            if (V::none(inside)) continue;
+            const typename V::vec k = V::select(inside, kernel(r2));
+            part = V::fmadd(k, V::load(bw + j), part);
+            V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
           }
-          A[i] += V::sum(part) + self * wi;
+          for (j = act_end; j < pas_end; j += V::L) {
+            const typename V::vec r2 = squared_distance(j);
+            const typename V::mask inside = V::less(r2, s2);
+            if (V::none(inside)) continue;
+            part = V::fmadd(V::select(inside, kernel(r2)), V::load(bw + j), part);
+          }
+          A[first + p] += V::sum(part) + self * wi;
         }
+        for (std::size_t k = 0; k < n_act; ++k) A[bidx[k]] += ba[k];
       }
     }
   }

@@ -82,6 +82,9 @@ struct PorosityWorkspace {
   std::vector<std::uint32_t> active_index;
   std::vector<std::uint8_t> near_passive;
   std::vector<std::uint32_t> dilation;
+  // The pair sum's candidate buffer (one cell's neighbourhood) and its partners' indices.
+  std::vector<double> candidates;
+  std::vector<std::uint32_t> candidate_index;
 };
 
 // Instruction sets of the kernel sum. `automatic` (the default) takes the fastest the CPU
