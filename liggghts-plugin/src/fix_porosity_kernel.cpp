@@ -250,7 +250,18 @@ double FixPorosityKernel::extend_cut_ghost() {
   // LIGGGHTS' granular communication acquires ghosts within cut/2 + skin/2 of a sub-domain,
   // where cut = max(neighbour cut-off, this + skin). Returning 6h gives ghosts out to 3h + skin:
   // the kernel support plus the largest relative motion between two neighbour builds.
+  // Where no direction has ghosts (one process, no periodic direction) nothing is asked: the
+  // cut-off also sizes the neighbour bins' ghost margin, and 6h around a thin slab would make
+  // stock LIGGGHTS clear tens of times more bins at every neighbour build (measured,
+  // bench/liggghts/README.md).
+  if (!ghosts_needed()) return 0.0;
   return 6.0 * options_.h;
+}
+
+bool FixPorosityKernel::ghosts_needed() const {
+  for (int d = 0; d < 3; ++d)
+    if (comm->procgrid[d] > 1 || domain->periodicity[d]) return true;
+  return false;
 }
 
 void FixPorosityKernel::init() {

@@ -58,6 +58,7 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   };
   void evaluate();
   void check_ghost_cutoff() const;
+  bool ghosts_needed() const;  // some direction has ghost atoms (MPI neighbours, periodicity)
   double filling_ratio_from_box() const;
   PorosityOptions options_;
   std::vector<PendingWall> walls_;
