@@ -7,8 +7,43 @@
 
 namespace pcdd {
 
+void CellList::bounding_box(const double* coords, std::size_t m, int dim, std::size_t stride,
+                            std::array<double, 3>& lo, std::array<double, 3>& hi) {
+  if (stride == 0) stride = static_cast<std::size_t>(dim);
+  lo = {{0.0, 0.0, 0.0}};
+  hi = lo;
+  if (m == 0) return;
+  // Locals, not the arrays: stores through them would be a dependency chain per point.
+  double lx = coords[0], ly = coords[1], lz = dim == 3 ? coords[2] : 0.0;
+  double hx = lx, hy = ly, hz = lz;
+  const double* p = coords;
+  for (std::size_t k = 0; k < m; ++k, p += stride) {
+    lx = std::min(lx, p[0]);
+    hx = std::max(hx, p[0]);
+    ly = std::min(ly, p[1]);
+    hy = std::max(hy, p[1]);
+    if (dim == 3) {
+      lz = std::min(lz, p[2]);
+      hz = std::max(hz, p[2]);
+    }
+  }
+  lo = {{lx, ly, lz}};
+  hi = {{hx, hy, hz}};
+}
+
 void CellList::build(const double* coords, std::size_t m, int dim, double min_cell_size,
                      std::size_t stride) {
+  if (dim != 2 && dim != 3) throw InvalidArgument("dim", "cell list needs 2 or 3 dimensions");
+  if (stride == 0) stride = static_cast<std::size_t>(dim);
+  if (stride < static_cast<std::size_t>(dim)) throw InvalidArgument("stride", "must be >= dim");
+  std::array<double, 3> lo, hi;
+  bounding_box(coords, m, dim, stride, lo, hi);
+  build_in_box(coords, m, dim, min_cell_size, stride, lo, hi);
+}
+
+void CellList::build_in_box(const double* coords, std::size_t m, int dim, double min_cell_size,
+                            std::size_t stride, const std::array<double, 3>& lo,
+                            const std::array<double, 3>& hi) {
   if (dim != 2 && dim != 3) throw InvalidArgument("dim", "cell list needs 2 or 3 dimensions");
   require_positive("min_cell_size", min_cell_size);
   // 32-bit indices halve the memory traffic of the sorted order; the grid holds at most 4 m
@@ -18,19 +53,7 @@ void CellList::build(const double* coords, std::size_t m, int dim, double min_ce
   dim_ = dim;
   if (stride == 0) stride = static_cast<std::size_t>(dim);
   if (stride < static_cast<std::size_t>(dim)) throw InvalidArgument("stride", "must be >= dim");
-
-  std::array<double, 3> hi{{0.0, 0.0, 0.0}};
-  lo_ = {{0.0, 0.0, 0.0}};
-  if (m > 0) {
-    for (int a = 0; a < dim; ++a) lo_[a] = hi[a] = coords[a];
-    for (std::size_t k = 1; k < m; ++k) {
-      const double* p = coords + k * stride;
-      for (int a = 0; a < dim; ++a) {
-        lo_[a] = std::min(lo_[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
-      }
-    }
-  }
+  lo_ = lo;
 
   // Cell edge: the search radius, enlarged if the grid would be much larger than the set.
   const double cap = std::max(4.0 * static_cast<double>(m), 64.0);
@@ -49,15 +72,19 @@ void CellList::build(const double* coords, std::size_t m, int dim, double min_ce
   const std::size_t ncell = cell_count();
   cell_of_point_.resize(m);
   start_.assign(ncell + 1, 0);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double* p = coords + k * stride;
-    std::size_t c[3] = {0, 0, 0};
-    // cell_coordinate clamps the top edge against rounding in (x − lo)/edge.
-    for (int a = 0; a < dim; ++a) c[a] = cell_coordinate(a, p[a]);
-    const std::size_t cell = index(c[0], c[1], c[2]);
-    cell_of_point_[k] = static_cast<std::uint32_t>(cell);
-    ++start_[cell + 1];
+  // cell_coordinate clamps the top edge against rounding in (x − lo)/edge. Cells first, the
+  // counts after: the counts' increments would otherwise stall the cell arithmetic.
+  const double* p = coords;
+  if (dim == 2) {
+    for (std::size_t k = 0; k < m; ++k, p += stride)
+      cell_of_point_[k] =
+          static_cast<std::uint32_t>(index(cell_coordinate(0, p[0]), cell_coordinate(1, p[1]), 0));
+  } else {
+    for (std::size_t k = 0; k < m; ++k, p += stride)
+      cell_of_point_[k] = static_cast<std::uint32_t>(
+          index(cell_coordinate(0, p[0]), cell_coordinate(1, p[1]), cell_coordinate(2, p[2])));
   }
+  for (std::size_t k = 0; k < m; ++k) ++start_[cell_of_point_[k] + 1];
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
 
   // Counting sort, stable: points of one cell keep their input order.

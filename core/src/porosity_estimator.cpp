@@ -1,6 +1,7 @@
 #include "pcdd/porosity_estimator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -29,16 +30,9 @@ void require_finite_vector(const std::string& name, const Eigen::Vector3d& v) {
 // the set's mean density, within [support / 3, support]. Measured (bench/core/README.md).
 constexpr double kPointsPerCell = 16.0;
 
-double cell_edge(const double* records, std::size_t m, int dim, std::size_t stride,
-                 double support) {
+double cell_edge(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                 std::size_t m, int dim, double support) {
   if (m == 0) return support;
-  double lo[3] = {records[0], records[1], dim == 3 ? records[2] : 0.0};
-  double hi[3] = {lo[0], lo[1], lo[2]};
-  for (std::size_t k = 0; k < m; ++k)
-    for (int a = 0; a < dim; ++a) {
-      lo[a] = std::min(lo[a], records[k * stride + a]);
-      hi[a] = std::max(hi[a], records[k * stride + a]);
-    }
   double volume = 1.0;  // of the bounding box, each side at least one support
   for (int a = 0; a < dim; ++a) volume *= std::max(hi[a] - lo[a], support);
   const double edge = std::pow(kPointsPerCell * volume / static_cast<double>(m), 1.0 / dim);
@@ -266,8 +260,10 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   // other despite rounding in the binning.
   const double s = support();
   CellList& cells = work_.cells;
-  cells.build(work_.points.data(), m, dim,
-              cell_edge(work_.points.data(), m, dim, stride, s) * (1.0 + 1e-9), stride);
+  std::array<double, 3> lo, hi;
+  CellList::bounding_box(work_.points.data(), m, dim, stride, lo, hi);
+  cells.build_in_box(work_.points.data(), m, dim, cell_edge(lo, hi, m, dim, s) * (1.0 + 1e-9),
+                     stride, lo, hi);
   const double edge = cells.cell_size();
   const long reach = static_cast<long>(std::ceil(s / edge));
   // Rounding margin for the trimmed ranges: far above the rounding of (x − lo)/edge for any

@@ -5,24 +5,41 @@
 namespace pcdd {
 namespace {
 
-// Images are written into room made at the end of `records` for one image per point (the
-// most a wall can add), then the unused room is cut off: no per-value push_back, and the
-// caller's buffer keeps its capacity between calls.
-void mirror_plane(int dim, int stride, const MirrorPlane& w, double reach,
-                  std::vector<double>& records) {
+// δ = (x − p)·n̂ of record x, the terms in axis order (as the image formula below).
+template <int D>
+double plane_distance(const double* x, const double* p, const double* n) {
+  double delta = (x[0] - p[0]) * n[0] + (x[1] - p[1]) * n[1];
+  if (D == 3) delta += (x[2] - p[2]) * n[2];
+  return delta;
+}
+
+// Two passes: count the images, make room for exactly that many (resizing zero-fills the new
+// room, so room for one image per point cost more than the count: measured,
+// bench/core/README.md), write them. The caller's buffer keeps its capacity between calls.
+template <int D>
+void mirror_plane(int stride, const MirrorPlane& w, double reach, std::vector<double>& records) {
   const std::size_t m = records.size() / stride;  // images of this wall are not mirrored again
-  records.resize(2 * m * stride);
+  const double p[3] = {w.point[0], w.point[1], w.point[2]};
+  const double n[3] = {w.unit_normal[0], w.unit_normal[1], w.unit_normal[2]};
+  // Outside the wall (δ < 0) or beyond the support (δ >= reach): no image.
+  auto mirrored = [&](double delta) { return delta >= 0.0 && delta < reach; };
+  std::size_t count = 0;
+  {
+    const double* x = records.data();
+    for (std::size_t k = 0; k < m; ++k, x += stride)
+      count += mirrored(plane_distance<D>(x, p, n)) ? 1 : 0;
+  }
+  if (count == 0) return;
+  records.resize((m + count) * stride);
+  const double* x = records.data();
   double* out = records.data() + m * stride;
-  for (std::size_t k = 0; k < m; ++k) {
-    const double* x = records.data() + k * stride;
-    double delta = 0.0;
-    for (int a = 0; a < dim; ++a) delta += (x[a] - w.point[a]) * w.unit_normal[a];
-    if (delta < 0.0 || delta >= reach) continue;  // outside the wall, or beyond the support
-    for (int a = 0; a < dim; ++a) out[a] = x[a] - 2.0 * delta * w.unit_normal[a];
-    for (int a = dim; a < stride; ++a) out[a] = x[a];
+  for (std::size_t k = 0; k < m; ++k, x += stride) {
+    const double delta = plane_distance<D>(x, p, n);
+    if (!mirrored(delta)) continue;
+    for (int a = 0; a < D; ++a) out[a] = x[a] - 2.0 * delta * n[a];
+    for (int a = D; a < stride; ++a) out[a] = x[a];
     out += stride;
   }
-  records.resize(static_cast<std::size_t>(out - records.data()));
 }
 
 void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
@@ -64,7 +81,10 @@ void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
 void append_wall_mirrors(int dim, int stride, const std::vector<MirrorPlane>& planes,
                          const std::vector<MirrorCylinder>& cylinders, double reach,
                          std::vector<double>& records) {
-  for (const MirrorPlane& p : planes) mirror_plane(dim, stride, p, reach, records);
+  for (const MirrorPlane& p : planes) {
+    if (dim == 2) mirror_plane<2>(stride, p, reach, records);
+    else mirror_plane<3>(stride, p, reach, records);
+  }
   for (const MirrorCylinder& c : cylinders) mirror_cylinder(dim, stride, c, reach, records);
 }
 

@@ -21,6 +21,14 @@ class CellList {
   // finite and min_cell_size > 0 (the caller checks).
   void build(const double* coords, std::size_t m, int dim, double min_cell_size,
              std::size_t stride = 0);
+  // The same with the points' bounding box already known (from bounding_box(), which build()
+  // calls): every point must lie in [lo, hi].
+  void build_in_box(const double* coords, std::size_t m, int dim, double min_cell_size,
+                    std::size_t stride, const std::array<double, 3>& lo,
+                    const std::array<double, 3>& hi);
+  // Bounding box of m points laid out as for build() (unused axes: 0). m = 0 gives 0 to 0.
+  static void bounding_box(const double* coords, std::size_t m, int dim, std::size_t stride,
+                           std::array<double, 3>& lo, std::array<double, 3>& hi);
 
   int dim() const { return dim_; }
   double cell_size() const { return edge_; }
@@ -40,10 +48,11 @@ class CellList {
   // Cell coordinate along `axis` of a position x, clamped to the grid: the binning of build()
   // uses exactly this, so a caller that trims a search range with it agrees with the bins.
   std::size_t cell_coordinate(int axis, double x) const {
-    const double t = (x - lo_[axis]) * inv_edge_;
+    double t = (x - lo_[axis]) * inv_edge_;
+    t = t > 0.0 ? t : 0.0;  // below the grid (or NaN): first cell
     const double top = static_cast<double>(n_[axis] - 1);
-    if (!(t > 0.0)) return 0;  // below the grid (or NaN): first cell
-    return t >= top ? n_[axis] - 1 : static_cast<std::size_t>(t);
+    t = t < top ? t : top;  // selects, not branches: binning is a hot loop
+    return static_cast<std::size_t>(t);
   }
 
  private:
