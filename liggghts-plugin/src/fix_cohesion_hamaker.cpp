@@ -330,49 +330,58 @@ void FixCohesionHamaker::pre_force(int) {
   const int* mask = atom->mask;
 
   if (any_pair_) {
-    NeighList* list = pair_->list;
-    const double cut_gap = s_max_;
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
-      if (!(mask[i] & groupbit)) continue;
-      const int* jlist = list->firstneigh[i];
-      const int jnum = list->numneigh[i];
-      const HamakerParameters* row = &pair_law_[type[i] * (ntypes_ + 1)];
-      for (int jj = 0; jj < jnum; ++jj) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (!(mask[j] & groupbit)) continue;
-        const HamakerParameters& law = row[type[j]];
-        if (law.hamaker_constant == 0.0) continue;
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        // Most listed pairs are beyond the cut-off: reject those on r² (no square root), with
-        // a margin far above rounding so that every pair the exact test below keeps gets there.
-        const double reach = radius[i] + radius[j] + cut_gap;
-        if (r2 > reach * reach * (1.0 + 1e-9)) continue;
-        const double r = std::sqrt(r2);
-        const double gap = r - radius[i] - radius[j];
-        if (gap >= cut_gap || r == 0.0) continue;
-        const double force =
-            pcdd::hamaker_particle_particle_force(radius[i], radius[j], gap, law) / r;
-        const double fx = force * dx, fy = force * dy, fz = force * dz;  // on i, towards j
-        f[i][0] += fx;
-        f[i][1] += fy;
-        f[i][2] += fz;
-        touch(i);
-        accumulated_[i][0] += fx;
-        accumulated_[i][1] += fy;
-        accumulated_[i][2] += fz;
-        accumulated_[i][3] += 1.0;
-        if (newton_pair || j < nlocal) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          touch(j);
-          accumulated_[j][0] -= fx;
-          accumulated_[j][1] -= fy;
-          accumulated_[j][2] -= fz;
-          accumulated_[j][3] += 1.0;
+    // The listed pairs that can interact (both in the group, H_a ≠ 0), flattened once per
+    // neighbour build in the list's order: per step one loop without the per-atom inner loops,
+    // whose short, varying trip counts were most of this fix's cost (measured,
+    // bench/liggghts/README.md). Same pairs, same order: the same forces bit for bit.
+    if (rebuilt) {
+      NeighList* list = pair_->list;
+      pairs_.clear();
+      for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        if (!(mask[i] & groupbit)) continue;
+        const int* jlist = list->firstneigh[i];
+        const int jnum = list->numneigh[i];
+        for (int jj = 0; jj < jnum; ++jj) {
+          const int j = jlist[jj] & NEIGHMASK;
+          if (!(mask[j] & groupbit)) continue;
+          if (pair_law(type[i], type[j]).hamaker_constant == 0.0) continue;
+          pairs_.push_back({i, j});
         }
+      }
+    }
+    const double cut_gap = s_max_;
+    for (const auto& [i, j] : pairs_) {
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      // Most listed pairs are beyond the cut-off: reject those on r² (no square root), with
+      // a margin far above rounding so that every pair the exact test below keeps gets there.
+      const double reach = radius[i] + radius[j] + cut_gap;
+      if (r2 > reach * reach * (1.0 + 1e-9)) continue;
+      const double r = std::sqrt(r2);
+      const double gap = r - radius[i] - radius[j];
+      if (gap >= cut_gap || r == 0.0) continue;
+      const HamakerParameters& law = pair_law(type[i], type[j]);
+      const double force =
+          pcdd::hamaker_particle_particle_force(radius[i], radius[j], gap, law) / r;
+      const double fx = force * dx, fy = force * dy, fz = force * dz;  // on i, towards j
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      touch(i);
+      accumulated_[i][0] += fx;
+      accumulated_[i][1] += fy;
+      accumulated_[i][2] += fz;
+      accumulated_[i][3] += 1.0;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        touch(j);
+        accumulated_[j][0] -= fx;
+        accumulated_[j][1] -= fy;
+        accumulated_[j][2] -= fz;
+        accumulated_[j][3] += 1.0;
       }
     }
     // Ghost contributions under newton on: forces go back with LIGGGHTS' own reverse
@@ -500,7 +509,7 @@ void FixCohesionHamaker::unpack_reverse_comm(int n, int* list, double* buf) {
 double FixCohesionHamaker::memory_usage() {
   return 7.0 * sizeof(double) * nmax_ +
          sizeof(int) * (touched_.capacity() + 2 * wall_candidates_.capacity() +
-                        3 * mesh_candidates_.capacity());
+                        2 * pairs_.capacity() + 3 * mesh_candidates_.capacity());
 }
 
 }  // namespace pcdd::liggghts

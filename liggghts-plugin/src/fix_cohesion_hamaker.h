@@ -86,6 +86,7 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   double** output_ = nullptr;  // per local atom: |F|, partner count  (= array_atom)
   std::vector<int> touched_;
   std::vector<std::pair<int, int>> wall_candidates_;  // (atom, wall) near a wall at the last build
+  std::vector<std::pair<int, int>> pairs_;  // (i, j) of the neighbour list that can interact
   // Mesh walls: (atom, wall, triangle) within s_max + skin at the last build, grouped by atom
   // and wall; each particle feels one force per mesh, from its nearest triangle.
   struct MeshCandidate {
