@@ -173,8 +173,9 @@ struct V512 {
                                                            8, 9, 10, 11, 12, 13, 14, 15};
     const __m512i lane = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j)),
                                           _mm512_load_si512(kIota));
+    const __m512i packed = _mm512_maskz_compress_epi32(m, lane);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst),
-                        _mm512_maskz_extracti64x4_epi64(0xFF, _mm512_maskz_compress_epi32(m, lane), 0));
+                        _mm512_maskz_extracti64x4_epi64(0xFF, packed, 0));
   }
 };
 using V = V512;

@@ -204,7 +204,68 @@ void pair_sums_impl(const PairSumInput& in) {
         std::fill(ba, ba + act_end, 0.0);
         const std::size_t pas_end = m;
 
-        for (std::size_t p = 0; p < last - first; ++p) {
+        const std::size_t n_own = last - first;
+        std::size_t p = 0;
+        if constexpr (V::L > 1) {
+          // Two points at a time: each candidate vector is loaded once for both, and the
+          // partners' sums take both contributions in one load and store. The sums are the
+          // same, in the same order, as one point after the other.
+          for (; p + 1 < n_own; p += 2) {
+            const double wa = bw[p], wb = bw[p + 1];
+            const typename V::vec xa = V::set1(bx[p]), ya = V::set1(by[p]);
+            const typename V::vec xb = V::set1(bx[p + 1]), yb = V::set1(by[p + 1]);
+            const typename V::vec za = V::set1(D == 3 ? bz[p] : 0.0);
+            const typename V::vec zb = V::set1(D == 3 ? bz[p + 1] : 0.0);
+            const typename V::vec vwa = V::set1(wa), vwb = V::set1(wb);
+            typename V::vec parta = zero, partb = zero;
+            auto squared_distances = [&](std::size_t j, typename V::vec& r2a,
+                                         typename V::vec& r2b) {
+              const typename V::vec X = V::load(bx + j), Y = V::load(by + j);
+              const typename V::vec dxa = V::sub(xa, X), dya = V::sub(ya, Y);
+              const typename V::vec dxb = V::sub(xb, X), dyb = V::sub(yb, Y);
+              r2a = V::fmadd(dya, dya, V::mul(dxa, dxa));
+              r2b = V::fmadd(dyb, dyb, V::mul(dxb, dxb));
+              if (D == 3) {
+                const typename V::vec Zv = V::load(bz + j);
+                const typename V::vec dza = V::sub(za, Zv), dzb = V::sub(zb, Zv);
+                r2a = V::fmadd(dza, dza, r2a);
+                r2b = V::fmadd(dzb, dzb, r2b);
+              }
+            };
+            // `ma`, `mb`: the lanes each point may take (on the first step, those after it).
+            auto active_step = [&](std::size_t j, typename V::mask ma, typename V::mask mb) {
+              typename V::vec r2a, r2b;
+              squared_distances(j, r2a, r2b);
+              const typename V::mask ina = V::mask_and(V::less(r2a, s2), ma);
+              const typename V::mask inb = V::mask_and(V::less(r2b, s2), mb);
+              const typename V::vec ka = V::select(ina, kernel(r2a));
+              const typename V::vec kb = V::select(inb, kernel(r2b));
+              const typename V::vec w = V::load(bw + j);
+              parta = V::fmadd(ka, w, parta);
+              partb = V::fmadd(kb, w, partb);
+              V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
+            };
+            std::size_t j = (p + 1) / V::L * V::L;
+            if (j < act_end) {
+              active_step(j, V::lanes(j, p + 1, act_end), V::lanes(j, p + 2, act_end));
+              j += V::L;
+            }
+            for (; j < act_end; j += V::L) {
+              const typename V::mask all = V::lanes(j, j, j + V::L);
+              active_step(j, all, all);
+            }
+            for (j = act_end; j < pas_end; j += V::L) {
+              typename V::vec r2a, r2b;
+              squared_distances(j, r2a, r2b);
+              const typename V::vec w = V::load(bw + j);
+              parta = V::fmadd(V::select(V::less(r2a, s2), kernel(r2a)), w, parta);
+              partb = V::fmadd(V::select(V::less(r2b, s2), kernel(r2b)), w, partb);
+            }
+            A[first + p] += V::sum(parta) + self * wa;
+            A[first + p + 1] += V::sum(partb) + self * wb;
+          }
+        }
+        for (; p < n_own; ++p) {
           const double wi = bw[p];
           const typename V::vec vx = V::set1(bx[p]), vy = V::set1(by[p]), vwi = V::set1(wi);
           const typename V::vec vz = V::set1(D == 3 ? bz[p] : 0.0);

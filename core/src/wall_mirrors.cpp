@@ -14,15 +14,20 @@ double plane_distance(const double* x, const double* p, const double* n) {
 }
 
 // Two passes: count the images, make room for exactly that many (resizing zero-fills the new
-// room, so room for one image per point cost more than the count: measured,
-// bench/core/README.md), write them. The caller's buffer keeps its capacity between calls.
-template <int D>
-void mirror_plane(int stride, const MirrorPlane& w, double reach, std::vector<double>& records) {
+// room, so room for one image per point cost more than the count), write them. Both passes
+// are free of branches on the data (which points are near a wall follows no pattern the CPU
+// can predict): every point's image is written at the next free place and the place moves
+// on only for points near the wall, so one record of slack is kept until the end (measured,
+// bench/core/README.md). The caller's buffer keeps its capacity between calls.
+template <int D, int S>
+void mirror_plane(int stride_arg, const MirrorPlane& w, double reach,
+                  std::vector<double>& records) {
+  const std::size_t stride = static_cast<std::size_t>(S > 0 ? S : stride_arg);
   const std::size_t m = records.size() / stride;  // images of this wall are not mirrored again
   const double p[3] = {w.point[0], w.point[1], w.point[2]};
   const double n[3] = {w.unit_normal[0], w.unit_normal[1], w.unit_normal[2]};
   // Outside the wall (δ < 0) or beyond the support (δ >= reach): no image.
-  auto mirrored = [&](double delta) { return delta >= 0.0 && delta < reach; };
+  auto mirrored = [&](double delta) { return (delta >= 0.0) & (delta < reach); };
   std::size_t count = 0;
   {
     const double* x = records.data();
@@ -30,16 +35,16 @@ void mirror_plane(int stride, const MirrorPlane& w, double reach, std::vector<do
       count += mirrored(plane_distance<D>(x, p, n)) ? 1 : 0;
   }
   if (count == 0) return;
-  records.resize((m + count) * stride);
+  records.resize((m + count + 1) * stride);
   const double* x = records.data();
   double* out = records.data() + m * stride;
   for (std::size_t k = 0; k < m; ++k, x += stride) {
     const double delta = plane_distance<D>(x, p, n);
-    if (!mirrored(delta)) continue;
     for (int a = 0; a < D; ++a) out[a] = x[a] - 2.0 * delta * n[a];
-    for (int a = D; a < stride; ++a) out[a] = x[a];
-    out += stride;
+    for (std::size_t a = D; a < stride; ++a) out[a] = x[a];
+    out += mirrored(delta) ? stride : 0;
   }
+  records.resize((m + count) * stride);
 }
 
 void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
@@ -81,9 +86,15 @@ void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
 void append_wall_mirrors(int dim, int stride, const std::vector<MirrorPlane>& planes,
                          const std::vector<MirrorCylinder>& cylinders, double reach,
                          std::vector<double>& records) {
+  // The estimator's records are the coordinates and one weight: that stride is unrolled.
   for (const MirrorPlane& p : planes) {
-    if (dim == 2) mirror_plane<2>(stride, p, reach, records);
-    else mirror_plane<3>(stride, p, reach, records);
+    if (dim == 2) {
+      if (stride == 3) mirror_plane<2, 3>(stride, p, reach, records);
+      else mirror_plane<2, 0>(stride, p, reach, records);
+    } else {
+      if (stride == 4) mirror_plane<3, 4>(stride, p, reach, records);
+      else mirror_plane<3, 0>(stride, p, reach, records);
+    }
   }
   for (const MirrorCylinder& c : cylinders) mirror_cylinder(dim, stride, c, reach, records);
 }
