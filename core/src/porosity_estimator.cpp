@@ -202,7 +202,7 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* diame
   // V_j / t: sphere volume over the slab thickness in 2D, the sphere volume in 3D.
   const double factor = dim == 2 ? kPi / 6.0 / options_.slab_thickness : kPi / 6.0;
   const int stride = dim + 1;
-  std::vector<double>& points = work_.points;
+  RecordBuffer& points = work_.points;
   points.resize(n_total * stride);
   for (std::size_t j = 0; j < n_total; ++j) {
     const double d = diameters[j];

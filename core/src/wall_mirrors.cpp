@@ -13,42 +13,32 @@ double plane_distance(const double* x, const double* p, const double* n) {
   return delta;
 }
 
-// Two passes: count the images, make room for exactly that many (resizing zero-fills the new
-// room, so room for one image per point cost more than the count), write them. Both passes
-// are free of branches on the data (which points are near a wall follows no pattern the CPU
-// can predict): every point's image is written at the next free place and the place moves
-// on only for points near the wall, so one record of slack is kept until the end (measured,
-// bench/core/README.md). The caller's buffer keeps its capacity between calls.
+// Images are written into room made at the end of `records` for one image per point (the
+// most a wall can add; RecordBuffer does not fill it), then the unused room is cut off: one
+// pass, no per-value push_back, and the caller's buffer keeps its capacity between calls.
+// The branch on "near the wall" is kept: LIGGGHTS sorts its atoms in space, which makes it
+// predictable, and an always-written image cost more there (measured, bench/core/README.md).
 template <int D, int S>
-void mirror_plane(int stride_arg, const MirrorPlane& w, double reach,
-                  std::vector<double>& records) {
+void mirror_plane(int stride_arg, const MirrorPlane& w, double reach, RecordBuffer& records) {
   const std::size_t stride = static_cast<std::size_t>(S > 0 ? S : stride_arg);
   const std::size_t m = records.size() / stride;  // images of this wall are not mirrored again
   const double p[3] = {w.point[0], w.point[1], w.point[2]};
   const double n[3] = {w.unit_normal[0], w.unit_normal[1], w.unit_normal[2]};
-  // Outside the wall (δ < 0) or beyond the support (δ >= reach): no image.
-  auto mirrored = [&](double delta) { return (delta >= 0.0) & (delta < reach); };
-  std::size_t count = 0;
-  {
-    const double* x = records.data();
-    for (std::size_t k = 0; k < m; ++k, x += stride)
-      count += mirrored(plane_distance<D>(x, p, n)) ? 1 : 0;
-  }
-  if (count == 0) return;
-  records.resize((m + count + 1) * stride);
+  records.resize(2 * m * stride);
   const double* x = records.data();
   double* out = records.data() + m * stride;
   for (std::size_t k = 0; k < m; ++k, x += stride) {
     const double delta = plane_distance<D>(x, p, n);
+    if (delta < 0.0 || delta >= reach) continue;  // outside the wall, or beyond the support
     for (int a = 0; a < D; ++a) out[a] = x[a] - 2.0 * delta * n[a];
     for (std::size_t a = D; a < stride; ++a) out[a] = x[a];
-    out += mirrored(delta) ? stride : 0;
+    out += stride;
   }
-  records.resize((m + count) * stride);
+  records.resize(static_cast<std::size_t>(out - records.data()));
 }
 
 void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
-                     std::vector<double>& records) {
+                     RecordBuffer& records) {
   const std::size_t m = records.size() / stride;
   records.resize(2 * m * stride);
   double* out = records.data() + m * stride;
@@ -85,7 +75,7 @@ void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
 
 void append_wall_mirrors(int dim, int stride, const std::vector<MirrorPlane>& planes,
                          const std::vector<MirrorCylinder>& cylinders, double reach,
-                         std::vector<double>& records) {
+                         RecordBuffer& records) {
   // The estimator's records are the coordinates and one weight: that stride is unrolled.
   for (const MirrorPlane& p : planes) {
     if (dim == 2) {

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "pcdd/cell_list.hpp"
+#include "pcdd/record_buffer.hpp"
 #include "pcdd/wall_mirrors.hpp"
 
 namespace pcdd {
@@ -66,7 +67,7 @@ struct PorosityResult {
 struct PorosityWorkspace {
   // Records of dim + 1 doubles per point: working-frame coordinates, then V_j / t. The data
   // come first, then the wall images.
-  std::vector<double> points;
+  RecordBuffer points;
   CellList cells;
   // The same points in cell order as blocks x, y, z, V_j / t and the unnormalised sums (the
   // evaluated points), then x, y, z, V_j / t (the others), each block aligned to 64 bytes and

@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "pcdd/record_buffer.hpp"
+
 namespace pcdd {
 
 struct MirrorPlane {
@@ -32,6 +34,6 @@ struct MirrorCylinder {
 // points are read from the whole array, including images appended by earlier walls.
 void append_wall_mirrors(int dim, int stride, const std::vector<MirrorPlane>& planes,
                          const std::vector<MirrorCylinder>& cylinders, double reach,
-                         std::vector<double>& records);
+                         RecordBuffer& records);
 
 }  // namespace pcdd
