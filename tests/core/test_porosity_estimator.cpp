@@ -192,6 +192,59 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
   EXPECT_TRUE(pcdd::KernelPorosityEstimator::instruction_set_available(est.instruction_set()));
 }
 
+// The cell edge follows the set's density (about 16 points per cell, clamped to
+// [support/3, support]): sets spread so that the edge sits at either clamp and in between,
+// in 2D and 3D, with walls (images are contributing-only points) — every instruction set
+// equals the independent reference.
+TEST(PorosityEstimator, EveryCellEdgeRegimeEqualsIndependentReference) {
+  struct Scene {
+    const char* name;
+    pcdd::PorosityOptions options;
+    Particles particles;
+  };
+  std::vector<Scene> scenes;
+  auto with_wall = [](pcdd::PorosityOptions o) {
+    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+    return o;
+  };
+  // 2D, 400 particles in L × L: edge sqrt(16 L² / 400) = 40 d, 6 d, 2 d against the support
+  // 7.5 d and its third 2.5 d.
+  scenes.push_back({"2D dilute (edge = support)", with_wall(options_2d()),
+                    random_box(400, 200 * kD, 200 * kD, kD, 31)});
+  scenes.push_back({"2D between the clamps", with_wall(options_2d()),
+                    random_box(400, 30 * kD, 30 * kD, kD, 32)});
+  scenes.push_back({"2D dense (edge = support / 3)", with_wall(options_2d()),
+                    random_box(400, 10 * kD, 10 * kD, kD, 33)});
+  // 3D, 600 particles in L³ (each side counted as at least one support): edge 17.9 d, 6.0 d,
+  // 2.2 d.
+  scenes.push_back({"3D dilute (edge = support)", with_wall(options_3d()),
+                    random_box(600, 60 * kD, 60 * kD, 60 * kD, 34)});
+  scenes.push_back({"3D between the clamps", with_wall(options_3d()),
+                    random_box(600, 20 * kD, 20 * kD, 20 * kD, 35)});
+  scenes.push_back({"3D dense (edge = support / 3)", with_wall(options_3d()),
+                    random_box(600, 6 * kD, 6 * kD, 6 * kD, 36)});
+  // A strip one support wide and 100 long, like the riser's slab on its side.
+  scenes.push_back({"2D strip", with_wall(options_2d()),
+                    random_box(1500, 7 * kD, 700 * kD, kD, 37)});
+  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
+                                     pcdd::PorositySimd::avx512};
+  int tried = 0;
+  for (pcdd::PorositySimd simd : sets) {
+    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) continue;
+    ++tried;
+    for (const Scene& sc : scenes) {
+      SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
+      pcdd::KernelPorosityEstimator est(sc.options);
+      est.set_instruction_set(simd);
+      std::vector<double> fast;
+      est.solid_sums(sc.particles.xyz.data(), sc.particles.d.data(), sc.particles.size(),
+                     sc.particles.size(), fast);
+      expect_relative_equal(fast, reference_sums(sc.options, sc.particles), 1e-12);
+    }
+  }
+  EXPECT_GE(tried, 1);
+}
+
 TEST(PorosityEstimator, OnePlaneWallEqualsIndependentReference) {
   const Particles p = random_box(2000, 40 * kD, 50 * kD, kD, 13);
   pcdd::PorosityOptions o = options_2d();
