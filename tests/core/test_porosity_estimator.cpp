@@ -127,12 +127,30 @@ TEST(PorosityEstimator, CellListEqualsBruteForceIn3D) {
 // present) against the independent O(N²) reference: 2D and 3D, with walls, unequal sizes, a
 // dense cluster (runs of candidates much longer than a vector) and a lattice whose points sit
 // exactly on cell boundaries.
+// A named set of particles with the estimator's options, for the tests over several scenes.
+struct Scene {
+  const char* name;
+  pcdd::PorosityOptions options;
+  Particles particles;
+};
+
+// Calls f(simd) for every instruction set of the kernel sum this CPU has; returns how many.
+template <class F>
+int for_each_available_instruction_set(F&& f) {
+  int tried = 0;
+  for (pcdd::PorositySimd simd : {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
+                                  pcdd::PorositySimd::avx512}) {
+    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) {
+      std::printf("instruction set %s: not on this CPU, skipped\n", pcdd::porosity_simd_name(simd));
+      continue;
+    }
+    ++tried;
+    f(simd);
+  }
+  return tried;
+}
+
 TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
-  struct Scene {
-    const char* name;
-    pcdd::PorosityOptions options;
-    Particles particles;
-  };
   std::vector<Scene> scenes;
   {
     pcdd::PorosityOptions o = options_2d();
@@ -158,15 +176,7 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
       }
     scenes.push_back({"2D lattice on cell edges", options_2d(), p});
   }
-  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
-                                     pcdd::PorositySimd::avx512};
-  int tried = 0;
-  for (pcdd::PorositySimd simd : sets) {
-    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) {
-      std::printf("instruction set %s: not on this CPU, skipped\n", pcdd::porosity_simd_name(simd));
-      continue;
-    }
-    ++tried;
+  const int tried = for_each_available_instruction_set([&](pcdd::PorositySimd simd) {
     for (const Scene& sc : scenes) {
       SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
       pcdd::KernelPorosityEstimator est(sc.options);
@@ -184,7 +194,7 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
           << bool(std::fetestexcept(FE_DIVBYZERO));
       expect_relative_equal(fast, reference_sums(sc.options, sc.particles), 1e-12);
     }
-  }
+  });
   EXPECT_GE(tried, 1);
   // The automatic choice is one of the available sets, never "automatic" itself.
   const pcdd::KernelPorosityEstimator est(options_2d());
@@ -197,11 +207,6 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
 // in 2D and 3D, with walls (images are contributing-only points) — every instruction set
 // equals the independent reference.
 TEST(PorosityEstimator, EveryCellEdgeRegimeEqualsIndependentReference) {
-  struct Scene {
-    const char* name;
-    pcdd::PorosityOptions options;
-    Particles particles;
-  };
   std::vector<Scene> scenes;
   auto with_wall = [](pcdd::PorosityOptions o) {
     o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
@@ -226,12 +231,7 @@ TEST(PorosityEstimator, EveryCellEdgeRegimeEqualsIndependentReference) {
   // A strip one support wide and 100 long, like the riser's slab on its side.
   scenes.push_back({"2D strip", with_wall(options_2d()),
                     random_box(1500, 7 * kD, 700 * kD, kD, 37)});
-  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
-                                     pcdd::PorositySimd::avx512};
-  int tried = 0;
-  for (pcdd::PorositySimd simd : sets) {
-    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) continue;
-    ++tried;
+  const int tried = for_each_available_instruction_set([&](pcdd::PorositySimd simd) {
     for (const Scene& sc : scenes) {
       SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
       pcdd::KernelPorosityEstimator est(sc.options);
@@ -241,7 +241,7 @@ TEST(PorosityEstimator, EveryCellEdgeRegimeEqualsIndependentReference) {
                      sc.particles.size(), fast);
       expect_relative_equal(fast, reference_sums(sc.options, sc.particles), 1e-12);
     }
-  }
+  });
   EXPECT_GE(tried, 1);
 }
 
@@ -345,12 +345,7 @@ TEST(PorosityEstimator, MixedGhostsAndWallsEqualBruteForceOnEveryInstructionSet)
     scenes.push_back({"3D, one wall", o, random_box(3000, 25 * kD, 20 * kD, 30 * kD, 32), 900});
   }
   scenes.push_back({"2D dense cluster", options_2d(), random_box(600, 4 * kD, 4 * kD, kD, 33), 250});
-  const pcdd::PorositySimd sets[] = {pcdd::PorositySimd::scalar, pcdd::PorositySimd::avx2,
-                                     pcdd::PorositySimd::avx512};
-  int tried = 0;
-  for (pcdd::PorositySimd simd : sets) {
-    if (!pcdd::KernelPorosityEstimator::instruction_set_available(simd)) continue;
-    ++tried;
+  const int tried = for_each_available_instruction_set([&](pcdd::PorositySimd simd) {
     for (const Scene& sc : scenes) {
       SCOPED_TRACE(std::string(pcdd::porosity_simd_name(simd)) + ", " + sc.name);
       pcdd::KernelPorosityEstimator est(sc.options);
@@ -364,7 +359,7 @@ TEST(PorosityEstimator, MixedGhostsAndWallsEqualBruteForceOnEveryInstructionSet)
       ASSERT_EQ(fast.size(), sc.n_eval);
       expect_relative_equal(fast, brute, 1e-12);
     }
-  }
+  });
   EXPECT_GE(tried, 1);
 }
 
