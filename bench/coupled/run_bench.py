@@ -224,7 +224,9 @@ def main():
     p.add_argument("--only", default="A,B,C,D,E,F,G")
     a = p.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    exe = dict(stock=a.stock, pcdd=a.pcdd, peer=a.peer, foam=a.foam)
+    # Paths with a directory part are made absolute: the programs start in the case folders.
+    exe = {k: os.path.abspath(v) if os.sep in v else v
+           for k, v in dict(stock=a.stock, pcdd=a.pcdd, peer=a.peer, foam=a.foam).items()}
     os.makedirs(a.workdir, exist_ok=True)
     work = os.path.abspath(a.workdir)
     data = os.path.join(work, "riser.data")

@@ -50,7 +50,9 @@ def main():
     p.add_argument("--baseline", help="a second pcdd-liggghts (e.g. the previous commit's)")
     a = p.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
-    exe = {"stock": a.stock, "pcdd": a.pcdd, "baseline": a.baseline}
+    # Paths with a directory part are made absolute: the runs start in WORKDIR.
+    exe = {k: os.path.abspath(v) if v and os.sep in v else v
+           for k, v in {"stock": a.stock, "pcdd": a.pcdd, "baseline": a.baseline}.items()}
     cases = list(CASES)
     if a.baseline:
         cases += [(name + " [baseline binary]", "baseline", coh, por)
