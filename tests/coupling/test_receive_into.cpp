@@ -100,6 +100,18 @@ std::string protocol_error_of(const std::function<void()>& f) {
   return "(no ProtocolError)";
 }
 
+// The particles message of `s` written array by array, without the encoder's length checks:
+// for payloads whose arrays disagree in length.
+std::vector<std::uint8_t> particles_payload_unchecked(const ParticleState& s) {
+  WireWriter w;
+  w.i64_array(s.id);
+  w.f64_array(s.position);
+  w.f64_array(s.velocity);
+  w.f64_array(s.diameter);
+  w.f64_array(s.porosity);
+  return w.take();
+}
+
 // Both ends of a socket connection through `listener` (10 s time-outs): {client, server}.
 std::pair<std::unique_ptr<SocketTransport>, std::unique_ptr<SocketTransport>> connect_pair(
     SocketListener& listener) {
@@ -171,13 +183,7 @@ TEST(ReceiveInto, DecodeIntoAKeptStructRefusesTruncatedOversizedAndInconsistentP
   // Arrays of inconsistent lengths: the error names the array.
   ParticleState bad = state(20, 1);
   bad.velocity.pop_back();
-  WireWriter w;
-  w.i64_array(bad.id);
-  w.f64_array(bad.position);
-  w.f64_array(bad.velocity);
-  w.f64_array(bad.diameter);
-  w.f64_array(bad.porosity);
-  const auto bad_bytes = w.take();
+  const auto bad_bytes = particles_payload_unchecked(bad);
   const std::string why = protocol_error_of([&] { decode(bad_bytes.data(), bad_bytes.size(), kept); });
   EXPECT_NE(why.find("'velocity'"), std::string::npos) << why;
   // The same for the other two messages.
@@ -303,13 +309,7 @@ TEST(ReceiveInto, ParticipantReceiveIntoKeepsEveryCheck) {
   // One value too few in 'porosity'.
   ParticleState bad = state(10, 1);
   bad.porosity.pop_back();
-  WireWriter w;
-  w.i64_array(bad.id);
-  w.f64_array(bad.position);
-  w.f64_array(bad.velocity);
-  w.f64_array(bad.diameter);
-  w.f64_array(bad.porosity);
-  raw->send(MessageType::particles, w.bytes());
+  raw->send(MessageType::particles, particles_payload_unchecked(bad));
   why = protocol_error_of([&] { cfd.receive(kept); });
   EXPECT_NE(why.find("array 'porosity' has 9 values for 10 particles"), std::string::npos) << why;
   // A momentum message where a particle state is due.
