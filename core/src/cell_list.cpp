@@ -41,9 +41,8 @@ void CellList::build(const double* coords, std::size_t m, int dim, double min_ce
   build_in_box(coords, m, dim, min_cell_size, stride, lo, hi);
 }
 
-void CellList::build_in_box(const double* coords, std::size_t m, int dim, double min_cell_size,
-                            std::size_t stride, const std::array<double, 3>& lo,
-                            const std::array<double, 3>& hi) {
+void CellList::set_grid(std::size_t m, int dim, double min_cell_size,
+                        const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
   if (dim != 2 && dim != 3) throw InvalidArgument("dim", "cell list needs 2 or 3 dimensions");
   require_positive("min_cell_size", min_cell_size);
   // 32-bit indices halve the memory traffic of the sorted order; the grid holds at most 4 m
@@ -51,8 +50,6 @@ void CellList::build_in_box(const double* coords, std::size_t m, int dim, double
   if (m >= (std::size_t{1} << 30))
     throw InvalidArgument("m", "too many points for the cell list (limit 2^30)");
   dim_ = dim;
-  if (stride == 0) stride = static_cast<std::size_t>(dim);
-  if (stride < static_cast<std::size_t>(dim)) throw InvalidArgument("stride", "must be >= dim");
   lo_ = lo;
 
   // Cell edge: the search radius, enlarged if the grid would be much larger than the set.
@@ -67,8 +64,15 @@ void CellList::build_in_box(const double* coords, std::size_t m, int dim, double
   n_ = {{1, 1, 1}};
   for (int a = 0; a < dim; ++a)
     n_[a] = static_cast<std::size_t>(std::floor((hi[a] - lo_[a]) / edge_)) + 1;
-
   inv_edge_ = 1.0 / edge_;
+}
+
+void CellList::build_in_box(const double* coords, std::size_t m, int dim, double min_cell_size,
+                            std::size_t stride, const std::array<double, 3>& lo,
+                            const std::array<double, 3>& hi) {
+  if (stride == 0) stride = static_cast<std::size_t>(dim);
+  if (stride < static_cast<std::size_t>(dim)) throw InvalidArgument("stride", "must be >= dim");
+  set_grid(m, dim, min_cell_size, lo, hi);
   const std::size_t ncell = cell_count();
   cell_of_point_.resize(m);
   start_.assign(ncell + 1, 0);

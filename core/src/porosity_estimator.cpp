@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -14,6 +15,9 @@ namespace pcdd {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// The points are kept in units of h (coordinates and walls scaled once on loading), so that
+// the pair sum takes q = r / h as the distance itself: the support is then 3.
+constexpr double kSupport = 3.0;
 
 std::string indexed(const char* name, std::size_t i, const char* field) {
   return std::string(name) + "[" + std::to_string(i) + "]." + field;
@@ -142,6 +146,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     axes_[2] = o.slab_normal_axis;
   }
   const int dim = o.dim;
+  const double inv_h = 1.0 / o.h;
 
   for (std::size_t i = 0; i < o.planes.size(); ++i) {
     const PlaneWall& p = o.planes[i];
@@ -157,7 +162,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     MirrorPlane m{};
     const double inv = 1.0 / std::sqrt(len2);
     for (int a = 0; a < dim; ++a) {
-      m.point[a] = p.point[axes_[a]];
+      m.point[a] = p.point[axes_[a]] * inv_h;  // in units of h, as the points
       m.unit_normal[a] = p.normal[axes_[a]] * inv;
     }
     mirror_planes_.push_back(m);
@@ -178,7 +183,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     if (!(len > 0.0))
       throw InvalidArgument(indexed("cylinders", i, "axis_direction"), "is zero");
     MirrorCylinder m{};
-    m.radius = c.radius;
+    m.radius = c.radius * inv_h;
     if (dim == 2) {
       // A cylinder in a slab is a circle in the slab plane: its axis must cross the slab.
       const double across = std::abs(c.axis_direction[o.slab_normal_axis]);
@@ -187,40 +192,63 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
                               "must be along slab_normal_axis in 2D (a circular wall)");
     }
     for (int a = 0; a < dim; ++a) {
-      m.axis_point[a] = c.axis_point[axes_[a]];
+      m.axis_point[a] = c.axis_point[axes_[a]] * inv_h;
       m.unit_axis[a] = c.axis_direction[axes_[a]] / len;
     }
     mirror_cylinders_.push_back(m);
   }
 }
 
-void KernelPorosityEstimator::load_points(const double* xyz, const double* diameters,
+void KernelPorosityEstimator::load_points(const double* xyz, const double* sizes,
+                                          double size_to_diameter, const char* size_name,
                                           std::size_t n_total) const {
   if (n_total > 0 && xyz == nullptr) throw InvalidArgument("xyz", "is null");
-  if (n_total > 0 && diameters == nullptr) throw InvalidArgument("diameters", "is null");
+  if (n_total > 0 && sizes == nullptr) throw InvalidArgument(size_name, "is null");
   const int dim = options_.dim;
   // V_j / t: sphere volume over the slab thickness in 2D, the sphere volume in 3D.
   const double factor = dim == 2 ? kPi / 6.0 / options_.slab_thickness : kPi / 6.0;
+  const double inv_h = 1.0 / options_.h;
   const int stride = dim + 1;
   RecordBuffer& points = work_.points;
   points.resize(n_total * stride);
-  for (std::size_t j = 0; j < n_total; ++j) {
-    const double d = diameters[j];
-    if (!(d >= 0.0) || !std::isfinite(d))
-      throw InvalidArgument("diameters", "entry " + std::to_string(j) +
-                                             " must be finite and >= 0, got " +
-                                             std::to_string(d));
-    double* rec = &points[j * stride];
-    for (int a = 0; a < dim; ++a) {
-      const double x = xyz[3 * j + axes_[a]];
-      if (!std::isfinite(x))
-        throw InvalidArgument("xyz", "coordinate of particle " + std::to_string(j) +
-                                         " is not finite");
-      rec[a] = x;
+  // No branch per value: whether every value is usable is gathered on the way (|v| <= max
+  // is false for NaN and ±inf) and the culprit looked for only if one is not.
+  constexpr double kMax = std::numeric_limits<double>::max();
+  bool ok = true;
+  double* rec = points.data();
+  const int a0 = axes_[0], a1 = axes_[1], a2 = axes_[2];
+  for (std::size_t j = 0; j < n_total; ++j, rec += stride) {
+    const double d = size_to_diameter * sizes[j];
+    const double x = xyz[3 * j + a0] * inv_h, y = xyz[3 * j + a1] * inv_h;
+    ok &= (d >= 0.0) & (d <= kMax) & (std::abs(x) <= kMax) & (std::abs(y) <= kMax);
+    rec[0] = x;
+    rec[1] = y;
+    if (dim == 3) {
+      const double z = xyz[3 * j + a2] * inv_h;
+      ok &= std::abs(z) <= kMax;
+      rec[2] = z;
     }
     rec[dim] = factor * d * d * d;
   }
-  append_wall_mirrors(dim, stride, mirror_planes_, mirror_cylinders_, support(), points);
+  if (!ok) {
+    for (std::size_t j = 0; j < n_total; ++j) {
+      const double d = size_to_diameter * sizes[j];
+      if (!(d >= 0.0) || !std::isfinite(d))
+        throw InvalidArgument(size_name, "entry " + std::to_string(j) +
+                                             " must be finite and >= 0, got " +
+                                             std::to_string(sizes[j]));
+      for (int a = 0; a < dim; ++a) {
+        const double x = xyz[3 * j + axes_[a]];
+        if (!std::isfinite(x))
+          throw InvalidArgument("xyz", "coordinate of particle " + std::to_string(j) +
+                                           " is not finite");
+        if (!std::isfinite(x * inv_h))
+          throw InvalidArgument("xyz", "coordinate of particle " + std::to_string(j) +
+                                           " is too large for h = " + std::to_string(options_.h));
+      }
+    }
+  }
+  append_wall_mirrors(dim, stride, mirror_planes_, mirror_cylinders_, kSupport, points);
 }
 
 bool KernelPorosityEstimator::instruction_set_available(PorositySimd simd) {
@@ -252,18 +280,30 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
                                          std::size_t n_eval, std::size_t n_total,
                                          std::vector<double>& sums) const {
   require_eval_within_total(n_eval, n_total);
-  load_points(xyz, diameters, n_total);
+  load_points(xyz, diameters, 1.0, "diameters", n_total);
+  sums_of_loaded(n_eval, sums);
+}
+
+void KernelPorosityEstimator::solid_sums_from_radii(const double* xyz, const double* radii,
+                                                    std::size_t n_eval, std::size_t n_total,
+                                                    std::vector<double>& sums) const {
+  require_eval_within_total(n_eval, n_total);
+  load_points(xyz, radii, 2.0, "radii", n_total);
+  sums_of_loaded(n_eval, sums);
+}
+
+void KernelPorosityEstimator::sums_of_loaded(std::size_t n_eval, std::vector<double>& sums) const {
   const int dim = options_.dim;
   const std::size_t stride = static_cast<std::size_t>(dim) + 1;
   const std::size_t m = work_.points.size() / stride;
   // The 1e-9 margin keeps every pair closer than the support within `reach` cells of each
   // other despite rounding in the binning.
-  const double s = support();
+  const double s = kSupport;
   CellList& cells = work_.cells;
   std::array<double, 3> lo, hi;
-  CellList::bounding_box(work_.points.data(), m, dim, stride, lo, hi);
-  cells.build_in_box(work_.points.data(), m, dim, cell_edge(lo, hi, m, dim, s) * (1.0 + 1e-9),
-                     stride, lo, hi);
+  const double* pts = work_.points.data();
+  CellList::bounding_box(pts, m, dim, stride, lo, hi);
+  cells.set_grid(m, dim, cell_edge(lo, hi, m, dim, s) * (1.0 + 1e-9), lo, hi);
   const double edge = cells.cell_size();
   const long reach = static_cast<long>(std::ceil(s / edge));
   // Rounding margin for the trimmed ranges: far above the rounding of (x − lo)/edge for any
@@ -277,15 +317,13 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   const double tol = 1e-6 * edge + 1e-12 * extent;
 
   // Split the points into the evaluated ones (input index < n_eval) and the contributing-only
-  // ones (ghosts and wall images), each copied into cell order, one array per coordinate and
+  // ones (ghosts and wall images), each put into cell order, one array per coordinate and
   // for the weight: the neighbours of a row are then contiguous and read as whole vectors.
   // Padding past the end (outside every support, weight 0) lets a vector step overrun the
   // last run; its lanes are masked. The padding is no farther than the points are from each
   // other, so its kernel (computed, then discarded) cannot overflow: OpenFOAM traps
   // floating-point overflow. Every block starts on a 64-byte boundary, so steps at multiples
   // of 8 points are aligned.
-  const std::vector<std::uint32_t>& order = cells.order();
-  const std::vector<std::uint32_t>& cell_start = cells.cell_start();
   const std::size_t ncell = cells.cell_count();
   const std::size_t n_active = n_eval, n_passive = m - n_eval;
   constexpr std::size_t kVector = 8;  // doubles per 64 bytes
@@ -310,33 +348,51 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   std::vector<std::uint32_t>& astart = work_.active_start;
   std::vector<std::uint32_t>& pstart = work_.passive_start;
   std::vector<std::uint32_t>& active_index = work_.active_index;
-  astart.resize(ncell + 1);
-  pstart.resize(ncell + 1);
+  std::vector<std::uint32_t>& cell_of = work_.cell_of;
+  astart.assign(ncell + 1, 0);
+  pstart.assign(ncell + 1, 0);
   active_index.resize(n_active);
-  const double* pts = work_.points.data();
-  std::size_t na = 0, np = 0;
-  for (std::size_t c = 0; c < ncell; ++c) {
-    astart[c] = static_cast<std::uint32_t>(na);
-    pstart[c] = static_cast<std::uint32_t>(np);
-    for (std::size_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-      const std::uint32_t idx = order[k];
-      const double* rec = pts + idx * stride;
-      if (idx < n_eval) {
-        sx[na] = rec[0];
-        sy[na] = rec[1];
-        if (dim == 3) sz[na] = rec[2];
-        sw[na] = rec[dim];
-        active_index[na++] = idx;
-      } else {
-        px[np] = rec[0];
-        py[np] = rec[1];
-        if (dim == 3) pz[np] = rec[2];
-        pw[np++] = rec[dim];
-      }
-    }
+  cell_of.resize(m);
+  // A counting sort of each set straight into its arrays: the cells first (their arithmetic
+  // would otherwise wait on the counts' increments), the counts, then each point written to
+  // its place. Stable: the points of a cell keep their input order.
+  if (dim == 2) {
+    for (std::size_t k = 0; k < m; ++k)
+      cell_of[k] = static_cast<std::uint32_t>(
+          cells.index(cells.cell_coordinate(0, pts[3 * k]), cells.cell_coordinate(1, pts[3 * k + 1]), 0));
+  } else {
+    for (std::size_t k = 0; k < m; ++k) cell_of[k] = static_cast<std::uint32_t>(cells.cell_of(pts + 4 * k));
   }
-  astart[ncell] = static_cast<std::uint32_t>(na);
-  pstart[ncell] = static_cast<std::uint32_t>(np);
+  for (std::size_t k = 0; k < n_eval; ++k) ++astart[cell_of[k] + 1];
+  for (std::size_t k = n_eval; k < m; ++k) ++pstart[cell_of[k] + 1];
+  for (std::size_t c = 0; c < ncell; ++c) {
+    astart[c + 1] += astart[c];
+    pstart[c + 1] += pstart[c];
+  }
+  for (std::size_t k = 0; k < n_eval; ++k) {
+    const std::uint32_t at = astart[cell_of[k]]++;
+    const double* rec = pts + k * stride;
+    sx[at] = rec[0];
+    sy[at] = rec[1];
+    if (dim == 3) sz[at] = rec[2];
+    sw[at] = rec[dim];
+    active_index[at] = static_cast<std::uint32_t>(k);
+  }
+  for (std::size_t k = n_eval; k < m; ++k) {
+    const std::uint32_t at = pstart[cell_of[k]]++;
+    const double* rec = pts + k * stride;
+    px[at] = rec[0];
+    py[at] = rec[1];
+    if (dim == 3) pz[at] = rec[2];
+    pw[at] = rec[dim];
+  }
+  // Each fill advanced start[c] to the start of cell c + 1; shift back.
+  for (std::size_t c = ncell; c > 0; --c) {
+    astart[c] = astart[c - 1];
+    pstart[c] = pstart[c - 1];
+  }
+  astart[0] = 0;
+  pstart[0] = 0;
   const double far = 2.0 * extent + 10.0 * s;
   for (double* v : {sx, sy, sz}) std::fill(v + n_active, v + block, far);
   std::fill(sw + n_active, sw + block, 0.0);
@@ -359,7 +415,6 @@ void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diamet
   in.passive_z = dim == 3 ? pz : nullptr;
   in.passive_weight = pw;
   in.near_passive = work_.near_passive.data();
-  in.h = options_.h;
   in.own_half_width = s + tol;
   support_rows(dim, reach, edge, s, tol, work_.rows, work_.full_rows);
   in.rows = work_.rows.data();
@@ -381,7 +436,7 @@ void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const do
                                                      std::size_t n_eval, std::size_t n_total,
                                                      std::vector<double>& sums) const {
   require_eval_within_total(n_eval, n_total);
-  load_points(xyz, diameters, n_total);
+  load_points(xyz, diameters, 1.0, "diameters", n_total);
   const int dim = options_.dim;
   const QuinticKernel kernel(dim, options_.h);
   const std::size_t stride = static_cast<std::size_t>(dim) + 1;
@@ -396,7 +451,7 @@ void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const do
         const double d = pts[i * stride + a] - pts[j * stride + a];
         r2 += d * d;
       }
-      acc += kernel.value(std::sqrt(r2)) * pts[j * stride + dim];
+      acc += kernel.value(std::sqrt(r2) * options_.h) * pts[j * stride + dim];  // r2 in h²
     }
     sums[i] = acc;
   }

@@ -12,8 +12,8 @@
 namespace pcdd::detail {
 
 // The evaluated (active) points and the contributing-only (passive) ones (MPI ghosts, wall
-// images), each set in cell order on the grid of `cells` as separate arrays (x, y, z, weight
-// V_j/t), each padded with at least kPairSumPadding entries after the last point so that
+// images), each set in cell order on the grid of `cells` as separate arrays (x, y, z in units
+// of h, so that the kernel's support is 3; weight V_j/t), each padded with at least kPairSumPadding entries after the last point so that
 // whole vectors can be read past the end of a run; start / passive_start are the sets' cell
 // starts (cell_count() + 1 entries). acc (active, padded the same) receives the unnormalised
 // sums Σ_j w(r/h) V_j/t. near_passive[c] is non-zero where a cell of c's row within the
@@ -32,7 +32,6 @@ struct PairSumInput {
   const double* passive_z = nullptr;  // 3D only
   const double* passive_weight = nullptr;
   const std::uint8_t* near_passive = nullptr;
-  double h = 0.0;
   double own_half_width = 0.0;  // the support plus the rounding margin
   const ForwardRow* rows = nullptr;  // forward rows of the pair-once search
   std::size_t row_count = 0;

@@ -44,8 +44,7 @@ void pair_sums_impl(const PairSumInput& in) {
   const bool any_passive = pstart[cells.cell_count()] > 0;
   const long nx = static_cast<long>(n[0]), ny = static_cast<long>(n[1]);
   const long nz = D == 3 ? static_cast<long>(n[2]) : 1;
-  const double h = in.h;
-  const double support = 3.0 * h;
+  const double support = 3.0;  // coordinates are in units of h
   const double edge = cells.cell_size();
   const auto& lo = cells.lower_corner();
   const double tol = in.own_half_width - support;  // the rounding margin
@@ -53,7 +52,6 @@ void pair_sums_impl(const PairSumInput& in) {
   // the support (grown by the margin): every pair inside the support passes.
   const typename V::vec vkeep2 = V::set1((support + tol) * (support + tol));
   const typename V::vec s2 = V::set1(support * support);
-  const typename V::vec inv_h = V::set1(1.0 / h);
   const typename V::vec one = V::set1(1.0), two = V::set1(2.0), three = V::set1(3.0);
   const typename V::vec zero = V::set1(0.0), minus6 = V::set1(-6.0), fifteen = V::set1(15.0);
   const double self = 66.0;  // w(0) = 3^5 − 6·2^5 + 15·1^5
@@ -64,7 +62,7 @@ void pair_sums_impl(const PairSumInput& in) {
   const double far = in.far;
 
   auto kernel = [&](typename V::vec r2) {
-    const typename V::vec q = V::mul(V::sqrt(r2), inv_h);
+    const typename V::vec q = V::sqrt(r2);
     const typename V::vec a = V::sub(three, q);
     const typename V::vec bb = V::max(V::sub(two, q), zero);
     const typename V::vec cc = V::max(V::sub(one, q), zero);

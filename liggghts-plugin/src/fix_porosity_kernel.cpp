@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -346,8 +347,18 @@ void FixPorosityKernel::evaluate() {
   const double* radius = atom->radius;
   const int* mask = atom->mask;
 
-  // Written through raw pointers into buffers sized for every atom (capacity kept between
-  // evaluations), then cut to the group: no per-value push_back.
+  // Group all (every atom, LIGGGHTS' group 0): the estimator reads LIGGGHTS' own arrays in
+  // place — positions (one block of nmax × 3), radii — locals first, then ghosts, as it
+  // wants them. No copy.
+  if (igroup == 0) {
+    const std::size_t n_local = static_cast<std::size_t>(nlocal);
+    estimator_->solid_sums_from_radii(nall > 0 ? x[0] : nullptr, radius, n_local,
+                                      static_cast<std::size_t>(nall), sums_);
+    store_porosity(n_local, false);
+    return;
+  }
+  // Another group: gathered. Written through raw pointers into buffers sized for every atom
+  // (capacity kept between evaluations), then cut to the group: no per-value push_back.
   xyz_.resize(3 * static_cast<std::size_t>(nall));
   diameters_.resize(static_cast<std::size_t>(nall));
   local_index_.resize(static_cast<std::size_t>(nlocal));
@@ -369,7 +380,12 @@ void FixPorosityKernel::evaluate() {
   diameters_.resize(n_total);
   local_index_.resize(n_eval);
   estimator_->solid_sums(xyz_.data(), diameters_.data(), n_eval, n_total, sums_);
+  store_porosity(n_eval, true);
+}
 
+// λ (calibrated on the first evaluation with particles), then ε_i from sums_ of the
+// evaluated atoms: local_index_[0 .. n_eval) if `gathered`, else atoms 0 .. n_eval − 1.
+void FixPorosityKernel::store_porosity(std::size_t n_eval, bool gathered) {
   if (!lambda_known_) {
     double local[2] = {0.0, static_cast<double>(n_eval)}, global[2];
     for (double s : sums_) local[0] += s;
@@ -396,7 +412,11 @@ void FixPorosityKernel::evaluate() {
   }
 
   estimator_->porosity_from_sums(sums_, lambda_, result_);
-  for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result_.porosity[k];
+  if (gathered) {
+    for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result_.porosity[k];
+  } else {
+    std::copy(result_.porosity.begin(), result_.porosity.begin() + n_eval, porosity_);
+  }
   long local_clamped = static_cast<long>(result_.clamped), clamped = 0;
   MPI_Allreduce(&local_clamped, &clamped, 1, MPI_LONG, MPI_SUM, world);
   values_current_ = true;

@@ -57,6 +57,7 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
     double position, cx, cy;
   };
   void evaluate();
+  void store_porosity(std::size_t n_eval, bool gathered);
   void check_ghost_cutoff() const;
   bool ghosts_needed() const;  // some direction has ghost atoms (MPI neighbours, periodicity)
   double filling_ratio_from_box() const;
@@ -80,7 +81,7 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   long last_eval_step_ = -1;  // update->ntimestep of the last evaluation, -1: none
   bool warned_clamp_ = false;
 
-  std::vector<double> xyz_, diameters_, sums_;
+  std::vector<double> xyz_, diameters_, sums_;  // xyz_, diameters_: a group other than all
   std::vector<int> local_index_;
   PorosityResult result_;  // reused between evaluations
 };

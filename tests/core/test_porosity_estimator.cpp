@@ -322,6 +322,25 @@ TEST(PorosityEstimator, GhostsContributeButAreNotEvaluated) {
   expect_relative_equal(part, brute, 1e-12);
 }
 
+// Radii read in place (a DEM code's per-atom array) give the sums of diameters 2 r, bit for
+// bit: the diameter is formed the same way before the volume.
+TEST(PorosityEstimator, RadiiGiveTheSumsOfTheirDiameters) {
+  Particles p = random_box(3000, 40 * kD, 40 * kD, 40 * kD, 29);
+  std::vector<double> radii(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    radii[i] = (0.3 + 0.4 * static_cast<double>(i % 7) / 7.0) * kD;
+    p.d[i] = 2.0 * radii[i];
+  }
+  pcdd::PorosityOptions o = options_3d();
+  o.planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1)});
+  const pcdd::KernelPorosityEstimator est(o);
+  std::vector<double> from_d, from_r;
+  est.solid_sums(p.xyz.data(), p.d.data(), 2000, p.size(), from_d);
+  est.solid_sums_from_radii(p.xyz.data(), radii.data(), 2000, p.size(), from_r);
+  ASSERT_EQ(from_r.size(), 2000u);
+  for (std::size_t i = 0; i < from_d.size(); ++i) ASSERT_EQ(from_d[i], from_r[i]) << i;
+}
+
 // Evaluated particles and contributing-only ones (ghosts, wall images) take separate paths in
 // the sum (evaluated pairs once, the others from each evaluated particle): with both kinds
 // mixed in space and walls making images of both, every instruction set equals the O(N²) sum.
@@ -529,6 +548,9 @@ TEST(PorosityEstimator, RejectsBadData) {
   std::vector<double> sums;
   const double bad_d[2] = {kD, -kD};
   expect_invalid([&] { est.solid_sums(xyz, bad_d, 2, 2, sums); }, "diameters");
+  const double bad_r[2] = {0.5 * kD, std::nan("")};
+  expect_invalid([&] { est.solid_sums_from_radii(xyz, bad_r, 2, 2, sums); }, "radii");
+  expect_invalid([&] { est.solid_sums_from_radii(xyz, nullptr, 2, 2, sums); }, "radii");
   const double nan_xyz[6] = {0, 0, 0, std::nan(""), 0, 0};
   const double d[2] = {kD, kD};
   expect_invalid([&] { est.solid_sums(nan_xyz, d, 2, 2, sums); }, "xyz");

@@ -26,6 +26,11 @@ class CellList {
   void build_in_box(const double* coords, std::size_t m, int dim, double min_cell_size,
                     std::size_t stride, const std::array<double, 3>& lo,
                     const std::array<double, 3>& hi);
+  // The grid of build_in_box() for m points in [lo, hi], without binning any: for a caller
+  // that bins several sets on one grid itself (cell_of gives a point's cell); order() and
+  // cell_start() are then not filled.
+  void set_grid(std::size_t m, int dim, double min_cell_size, const std::array<double, 3>& lo,
+                const std::array<double, 3>& hi);
   // Bounding box of m points laid out as for build() (unused axes: 0). m = 0 gives 0 to 0.
   static void bounding_box(const double* coords, std::size_t m, int dim, std::size_t stride,
                            std::array<double, 3>& lo, std::array<double, 3>& hi);
@@ -38,6 +43,11 @@ class CellList {
   // contiguous and so are their points in order().
   std::size_t index(std::size_t ix, std::size_t iy, std::size_t iz) const {
     return ix + n_[0] * (iy + n_[1] * iz);
+  }
+  // The cell holding the point with coordinates p[0 .. dim) (clamped to the grid).
+  std::size_t cell_of(const double* p) const {
+    return index(cell_coordinate(0, p[0]), cell_coordinate(1, p[1]),
+                 dim_ == 3 ? cell_coordinate(2, p[2]) : 0);
   }
   // Points in cell order: order()[k] is the input index of the k-th point; the points of cell c
   // are order()[cell_start()[c]] ... order()[cell_start()[c+1] − 1].

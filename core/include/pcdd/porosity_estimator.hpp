@@ -65,10 +65,11 @@ struct PorosityResult {
 // Buffers of one estimator, reused between calls so that calling every few DEM steps does
 // not reallocate (capacity only grows).
 struct PorosityWorkspace {
-  // Records of dim + 1 doubles per point: working-frame coordinates, then V_j / t. The data
+  // Records of dim + 1 doubles per point: working-frame coordinates in units of h, then
+  // V_j / t. The data
   // come first, then the wall images.
   RecordBuffer points;
-  CellList cells;
+  CellList cells;  // the grid (the points are binned by the estimator, two sets on one grid)
   // The same points in cell order as blocks x, y, z, V_j / t and the unnormalised sums (the
   // evaluated points), then x, y, z, V_j / t (the others), each block aligned to 64 bytes and
   // padded, so that the neighbours of a row of cells are read as whole aligned vectors.
@@ -81,6 +82,7 @@ struct PorosityWorkspace {
   std::vector<std::uint32_t> active_start;
   std::vector<std::uint32_t> passive_start;
   std::vector<std::uint32_t> active_index;
+  std::vector<std::uint32_t> cell_of;  // of each point, in input order
   std::vector<std::uint8_t> near_passive;
   std::vector<std::uint32_t> dilation;
   // The pair sum's candidate buffer (one cell's neighbourhood) and its partners' indices.
@@ -111,6 +113,10 @@ class KernelPorosityEstimator {
   // finite) or "diameters" (null, negative or not finite).
   void solid_sums(const double* xyz, const double* diameters, std::size_t n_eval,
                   std::size_t n_total, std::vector<double>& sums) const;
+  // The same with sizes given as radii (a DEM code's own per-atom array, e.g. LIGGGHTS'
+  // atom->radius, read in place); bad ones are reported as "radii".
+  void solid_sums_from_radii(const double* xyz, const double* radii, std::size_t n_eval,
+                             std::size_t n_total, std::vector<double>& sums) const;
 
   // The same sum by brute force, O(N²) over the same points and images: the reference for
   // tests and benchmarks.
@@ -135,11 +141,14 @@ class KernelPorosityEstimator {
 
  private:
   // Fills workspace points with the data (in the working frame) and the wall images.
-  void load_points(const double* xyz, const double* diameters, std::size_t n_total) const;
+  // `size_to_diameter` is 1 for diameters, 2 for radii (`size_name` in messages).
+  void load_points(const double* xyz, const double* sizes, double size_to_diameter,
+                   const char* size_name, std::size_t n_total) const;
+  void sums_of_loaded(std::size_t n_eval, std::vector<double>& sums) const;
 
   PorosityOptions options_;
   int axes_[3] = {0, 1, 2};  // working-frame axis k is input axis axes_[k] (2D: in-plane axes)
-  std::vector<MirrorPlane> mirror_planes_;
+  std::vector<MirrorPlane> mirror_planes_;  // in units of h, as the points
   std::vector<MirrorCylinder> mirror_cylinders_;
   PorositySimd simd_ = PorositySimd::scalar;  // the one in use (never `automatic`)
   mutable PorosityWorkspace work_;
