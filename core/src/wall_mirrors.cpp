@@ -13,43 +13,28 @@ double plane_distance(const double* x, const double* p, const double* n) {
   return delta;
 }
 
-// All planes in one pass over the points: each point is tested against every wall in order,
-// and its images by the earlier walls with it (the corner images), so a point is read once
-// and its images follow it. Images are written into room at the end of `records`
-// (RecordBuffer does not fill it), grown when full, and the unused room is cut off after: no
-// per-value push_back, and the caller's buffer keeps its capacity between calls. The branch
-// on "near the wall" is kept: LIGGGHTS sorts its atoms in space, which makes it predictable,
-// and an always-written image cost more there (measured, bench/core/README.md).
+// Images are written into room made at the end of `records` for one image per point (the
+// most a wall can add; RecordBuffer does not fill it), then the unused room is cut off: one
+// pass, no per-value push_back, and the caller's buffer keeps its capacity between calls.
+// The branch on "near the wall" is kept: LIGGGHTS sorts its atoms in space, which makes it
+// predictable, and an always-written image cost more there (measured, bench/core/README.md).
 template <int D, int S>
-void mirror_planes(int stride_arg, const std::vector<MirrorPlane>& planes, double reach,
-                   RecordBuffer& records) {
+void mirror_plane(int stride_arg, const MirrorPlane& w, double reach, RecordBuffer& records) {
   const std::size_t stride = static_cast<std::size_t>(S > 0 ? S : stride_arg);
-  const std::size_t m = records.size() / stride;  // images are not tested again as points
-  std::size_t used = m * stride;
-  records.resize(used + used / 2 + 8 * stride);
-  // Appends the image of the record at `from` across w if that record is near w.
-  auto mirror = [&](std::size_t from, const MirrorPlane& w) {
-    const double* x = records.data() + from;
-    const double delta = plane_distance<D>(x, w.point, w.unit_normal);
-    if (delta < 0.0 || delta >= reach) return;  // outside the wall, or beyond the support
-    if (used + stride > records.size()) {
-      records.resize(2 * records.size());
-      x = records.data() + from;
-    }
-    double* out = records.data() + used;
-    for (int a = 0; a < D; ++a) out[a] = x[a] - 2.0 * delta * w.unit_normal[a];
+  const std::size_t m = records.size() / stride;  // images of this wall are not mirrored again
+  const double p[3] = {w.point[0], w.point[1], w.point[2]};
+  const double n[3] = {w.unit_normal[0], w.unit_normal[1], w.unit_normal[2]};
+  records.resize(2 * m * stride);
+  const double* x = records.data();
+  double* out = records.data() + m * stride;
+  for (std::size_t k = 0; k < m; ++k, x += stride) {
+    const double delta = plane_distance<D>(x, p, n);
+    if (delta < 0.0 || delta >= reach) continue;  // outside the wall, or beyond the support
+    for (int a = 0; a < D; ++a) out[a] = x[a] - 2.0 * delta * n[a];
     for (std::size_t a = D; a < stride; ++a) out[a] = x[a];
-    used += stride;
-  };
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t first = used;  // the images of point k start here
-    for (const MirrorPlane& w : planes) {
-      const std::size_t last = used;  // those made by the walls before w
-      mirror(k * stride, w);
-      for (std::size_t from = first; from < last; from += stride) mirror(from, w);
-    }
+    out += stride;
   }
-  records.resize(used);
+  records.resize(static_cast<std::size_t>(out - records.data()));
 }
 
 void mirror_cylinder(int dim, int stride, const MirrorCylinder& w, double reach,
@@ -92,13 +77,13 @@ void append_wall_mirrors(int dim, int stride, const std::vector<MirrorPlane>& pl
                          const std::vector<MirrorCylinder>& cylinders, double reach,
                          RecordBuffer& records) {
   // The estimator's records are the coordinates and one weight: that stride is unrolled.
-  if (!planes.empty()) {
+  for (const MirrorPlane& p : planes) {
     if (dim == 2) {
-      if (stride == 3) mirror_planes<2, 3>(stride, planes, reach, records);
-      else mirror_planes<2, 0>(stride, planes, reach, records);
+      if (stride == 3) mirror_plane<2, 3>(stride, p, reach, records);
+      else mirror_plane<2, 0>(stride, p, reach, records);
     } else {
-      if (stride == 4) mirror_planes<3, 4>(stride, planes, reach, records);
-      else mirror_planes<3, 0>(stride, planes, reach, records);
+      if (stride == 4) mirror_plane<3, 4>(stride, p, reach, records);
+      else mirror_plane<3, 0>(stride, p, reach, records);
     }
   }
   for (const MirrorCylinder& c : cylinders) mirror_cylinder(dim, stride, c, reach, records);
