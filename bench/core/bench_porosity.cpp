@@ -143,7 +143,25 @@ void BM_BruteForce(benchmark::State& state) {
 void BM_RiserFill(benchmark::State& state) {
   const std::size_t n = 8230;
   const double w = 2.5e-3, hgt = 40e-3;
-  const pcdd::Fill f = pcdd::random_sequential_addition_2d(n, kD, w, hgt, 2024);
+  pcdd::Fill f = pcdd::random_sequential_addition_2d(n, kD, w, hgt, 2024);
+  if (state.range(1)) {
+    // Variant: in the order LIGGGHTS keeps its atoms in (atom sorting by bins of half the
+    // neighbour cut-off, 2 r + skin as in bench/liggghts/in.riser_bench, x fastest): the
+    // order the plugin hands over, which sets the branch patterns of the O(N) passes.
+    const double bin = 0.5 * (kD + 5.4e-6);
+    std::vector<std::size_t> idx(n);
+    for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+    auto key = [&](std::size_t i) {
+      return std::make_pair(std::floor(f.xyz[3 * i + 1] / bin), std::floor(f.xyz[3 * i] / bin));
+    };
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    pcdd::Fill sorted = f;
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int a = 0; a < 3; ++a) sorted.xyz[3 * k + a] = f.xyz[3 * idx[k] + a];
+      sorted.d[k] = f.d[idx[k]];
+    }
+    f = sorted;
+  }
   pcdd::PorosityOptions o;
   o.dim = 2;
   o.h = 2.5 * kD;
@@ -200,6 +218,11 @@ void brute_force_args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_CellList)->Apply(cell_list_args)->ArgNames({"dim", "phi%", "N", "presorted"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BruteForce)->Apply(brute_force_args)->ArgNames({"dim", "phi%", "N"})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RiserFill)->Arg(0)->Arg(1)->ArgNames({"mirror_bottom_top"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RiserFill)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->ArgNames({"mirror_bottom_top", "liggghts_order"})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

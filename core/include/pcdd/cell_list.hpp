@@ -62,7 +62,9 @@ class CellList {
     t = t > 0.0 ? t : 0.0;  // below the grid (or NaN): first cell
     const double top = static_cast<double>(n_[axis] - 1);
     t = t < top ? t : top;  // selects, not branches: binning is a hot loop
-    return static_cast<std::size_t>(t);
+    // Through a signed integer: t >= 0 here, and x86 converts to signed in one instruction
+    // but to unsigned 64-bit only with a branch around it.
+    return static_cast<std::size_t>(static_cast<std::int64_t>(t));
   }
 
  private:
