@@ -49,6 +49,9 @@ endforeach()
 pcdd_liggghts_test(porosity_equals_core
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py core ${_pcdd} ${_inputs}
   ${_work}/porosity_core $<TARGET_FILE:pcdd_porosity_checker>)
+pcdd_liggghts_test(porosity_group_equals_core
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py core_group ${_pcdd} ${_inputs}
+  ${_work}/porosity_group $<TARGET_FILE:pcdd_porosity_checker>)
 pcdd_liggghts_test(porosity_mpi_np2_equals_np1
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py mpi ${_pcdd} ${_inputs}
   ${_work}/porosity_mpi)

@@ -12,6 +12,11 @@
       a riser-sized random bed (8230 particles, 2.5 mm x 40 mm slab, walls at x = 0 and 2.5 mm),
       lambda calibrated by the plugin: lambda and every epsilon_i must equal pcdd::core's
       estimator on the dumped positions (porosity_checker) to 1e-12.
+  core_group  EXE INPUTS WORKDIR CHECKER
+      the same bed with the fix on a group (atoms with id <= 5000, lambda 1): the group's
+      epsilon_i must equal pcdd::core's estimator on the group's positions alone to 1e-12 (the
+      other atoms neither evaluated nor counted; the fix gathers the group, where for group
+      all it reads LIGGGHTS' arrays in place).
   mpi    EXE INPUTS WORKDIR
       the same bed under mpirun -np 2 and with one process: same lambda and epsilon_i to 1e-10."""
 import math
@@ -47,14 +52,14 @@ def read_dump(path):
     return rows
 
 
-def run_bed(exe, inputs, workdir, nprocs, poro):
+def run_bed(exe, inputs, workdir, nprocs, poro, groupids=0):
     os.makedirs(workdir, exist_ok=True)
     data = os.path.join(workdir, "bed.data")
     if not os.path.exists(data):
         make("randomslab", data, RISER["n"], RISER["width"], RISER["height"], D, 1)
     lr.run(exe, os.path.join(inputs, "in.porosity_dump"), workdir, nprocs=nprocs,
            variables=dict(data="bed.data", bx="f", by="f", bz="f", skin=5e-6, dumpfile="eps.dump",
-                          poro=poro))
+                          poro=poro, groupids=groupids))
     header, rows = lr.thermo_table(os.path.join(workdir, "log.liggghts"))
     return read_dump(os.path.join(workdir, "eps.dump")), rows[0][header.index("eps[1]")]
 
@@ -102,6 +107,20 @@ def main():
                                "--h", repr(H), "--thickness", repr(D), "--fill", repr(BED_FILL),
                                "--lambda-plugin", repr(lam), "--plane", "0", "0.0", "1",
                                "--plane", "0", repr(RISER["width"]), "-1", "--tol", "1e-12"],
+                              stdout=subprocess.PIPE, text=True)
+        print(proc.stdout)
+        sys.exit(proc.returncode)
+    elif mode == "core_group":
+        checker = sys.argv[5]
+        poro = (f"h {H!r} dim 2 normal z thickness {D!r} lambda 1.0 "
+                f"wall xplane 0.0 wall xplane {RISER['width']!r}")
+        rows, _ = run_bed(exe, inputs, workdir, 1, poro, groupids=5000)
+        if len(rows) != 5000 or max(rows) != 5000:
+            lr.fail(f"the dump holds {len(rows)} particles, not the group's 5000")
+        proc = subprocess.run([checker, os.path.join(workdir, "eps.dump"), "--dim", "2", "--normal", "2",
+                               "--h", repr(H), "--thickness", repr(D), "--lambda", "1.0",
+                               "--plane", "0", "0.0", "1", "--plane", "0", repr(RISER["width"]), "-1",
+                               "--tol", "1e-12"],
                               stdout=subprocess.PIPE, text=True)
         print(proc.stdout)
         sys.exit(proc.returncode)
