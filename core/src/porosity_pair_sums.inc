@@ -61,8 +61,7 @@ void pair_sums_impl(const PairSumInput& in) {
   const std::size_t nfull = in.full_row_count;
   const double far = in.far;
 
-  auto kernel = [&](typename V::vec r2) {
-    const typename V::vec q = V::sqrt(r2);
+  auto poly = [&](typename V::vec q) {  // w(q) without σ, any q >= 0 (masked by the caller)
     const typename V::vec a = V::sub(three, q);
     const typename V::vec bb = V::max(V::sub(two, q), zero);
     const typename V::vec cc = V::max(V::sub(one, q), zero);
@@ -72,6 +71,7 @@ void pair_sums_impl(const PairSumInput& in) {
     const typename V::vec c5 = V::mul(V::mul(c2, c2), cc);
     return V::fmadd(fifteen, c5, V::fmadd(minus6, b5, a5));
   };
+  auto kernel = [&](typename V::vec r2) { return poly(V::sqrt(r2)); };
 
   std::vector<double>& buf = *in.scratch;
   std::vector<std::uint32_t>& index_store = *in.scratch_index;
@@ -248,16 +248,53 @@ void pair_sums_impl(const PairSumInput& in) {
               active_step(j, V::lanes(j, p + 1, act_end), V::lanes(j, p + 2, act_end));
               j += V::L;
             }
-            for (; j < act_end; j += V::L) {
-              const typename V::mask all = V::lanes(j, j, j + V::L);
-              active_step(j, all, all);
-            }
-            for (j = act_end; j < pas_end; j += V::L) {
+            if (j < act_end) {
+              // Software-pipelined: each step computes the next step's distances and square
+              // roots before its own polynomial, so that the square root's latency (the
+              // longest link of the kernel) runs under independent work instead of holding
+              // the polynomial's operations in the scheduler (measured, bench/core/README.md).
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
-              const typename V::vec w = V::load(bw + j);
-              parta = V::fmadd(V::select(V::less(r2a, s2), kernel(r2a)), w, parta);
-              partb = V::fmadd(V::select(V::less(r2b, s2), kernel(r2b)), w, partb);
+              typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
+              for (; j < act_end; j += V::L) {
+                typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
+                if (j + V::L < act_end) {
+                  squared_distances(j + V::L, r2a_next, r2b_next);
+                  qa_next = V::sqrt(r2a_next);
+                  qb_next = V::sqrt(r2b_next);
+                }
+                const typename V::vec ka = V::select(V::less(r2a, s2), poly(qa));
+                const typename V::vec kb = V::select(V::less(r2b, s2), poly(qb));
+                const typename V::vec w = V::load(bw + j);
+                parta = V::fmadd(ka, w, parta);
+                partb = V::fmadd(kb, w, partb);
+                V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
+                r2a = r2a_next;
+                r2b = r2b_next;
+                qa = qa_next;
+                qb = qb_next;
+              }
+            }
+            if (act_end < pas_end) {  // pipelined as above
+              j = act_end;
+              typename V::vec r2a, r2b;
+              squared_distances(j, r2a, r2b);
+              typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
+              for (; j < pas_end; j += V::L) {
+                typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
+                if (j + V::L < pas_end) {
+                  squared_distances(j + V::L, r2a_next, r2b_next);
+                  qa_next = V::sqrt(r2a_next);
+                  qb_next = V::sqrt(r2b_next);
+                }
+                const typename V::vec w = V::load(bw + j);
+                parta = V::fmadd(V::select(V::less(r2a, s2), poly(qa)), w, parta);
+                partb = V::fmadd(V::select(V::less(r2b, s2), poly(qb)), w, partb);
+                r2a = r2a_next;
+                r2b = r2b_next;
+                qa = qa_next;
+                qb = qb_next;
+              }
             }
             A[first + p] += V::sum(parta) + self * wa;
             A[first + p + 1] += V::sum(partb) + self * wb;
