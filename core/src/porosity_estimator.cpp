@@ -279,20 +279,21 @@ const char* porosity_simd_name(PorositySimd simd) {
 void KernelPorosityEstimator::solid_sums(const double* xyz, const double* diameters,
                                          std::size_t n_eval, std::size_t n_total,
                                          std::vector<double>& sums) const {
-  require_eval_within_total(n_eval, n_total);
-  load_points(xyz, diameters, 1.0, "diameters", n_total);
-  sums_of_loaded(n_eval, sums);
+  sums_of_sizes(xyz, diameters, 1.0, "diameters", n_eval, n_total, sums);
 }
 
 void KernelPorosityEstimator::solid_sums_from_radii(const double* xyz, const double* radii,
                                                     std::size_t n_eval, std::size_t n_total,
                                                     std::vector<double>& sums) const {
-  require_eval_within_total(n_eval, n_total);
-  load_points(xyz, radii, 2.0, "radii", n_total);
-  sums_of_loaded(n_eval, sums);
+  sums_of_sizes(xyz, radii, 2.0, "radii", n_eval, n_total, sums);
 }
 
-void KernelPorosityEstimator::sums_of_loaded(std::size_t n_eval, std::vector<double>& sums) const {
+void KernelPorosityEstimator::sums_of_sizes(const double* xyz, const double* sizes,
+                                            double size_to_diameter, const char* size_name,
+                                            std::size_t n_eval, std::size_t n_total,
+                                            std::vector<double>& sums) const {
+  require_eval_within_total(n_eval, n_total);
+  load_points(xyz, sizes, size_to_diameter, size_name, n_total);
   const int dim = options_.dim;
   const std::size_t stride = static_cast<std::size_t>(dim) + 1;
   const std::size_t m = work_.points.size() / stride;
@@ -369,23 +370,21 @@ void KernelPorosityEstimator::sums_of_loaded(std::size_t n_eval, std::vector<dou
     astart[c + 1] += astart[c];
     pstart[c + 1] += pstart[c];
   }
-  for (std::size_t k = 0; k < n_eval; ++k) {
-    const std::uint32_t at = astart[cell_of[k]]++;
-    const double* rec = pts + k * stride;
-    sx[at] = rec[0];
-    sy[at] = rec[1];
-    if (dim == 3) sz[at] = rec[2];
-    sw[at] = rec[dim];
-    active_index[at] = static_cast<std::uint32_t>(k);
-  }
-  for (std::size_t k = n_eval; k < m; ++k) {
-    const std::uint32_t at = pstart[cell_of[k]]++;
-    const double* rec = pts + k * stride;
-    px[at] = rec[0];
-    py[at] = rec[1];
-    if (dim == 3) pz[at] = rec[2];
-    pw[at] = rec[dim];
-  }
+  // Points [k0, k1) to their places in one set's arrays (and their input index, if wanted).
+  auto place = [&](std::size_t k0, std::size_t k1, std::vector<std::uint32_t>& start, double* x,
+                   double* y, double* z, double* w, std::uint32_t* index) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::uint32_t at = start[cell_of[k]]++;
+      const double* rec = pts + k * stride;
+      x[at] = rec[0];
+      y[at] = rec[1];
+      if (dim == 3) z[at] = rec[2];
+      w[at] = rec[dim];
+      if (index != nullptr) index[at] = static_cast<std::uint32_t>(k);
+    }
+  };
+  place(0, n_eval, astart, sx, sy, sz, sw, active_index.data());
+  place(n_eval, m, pstart, px, py, pz, pw, nullptr);
   // Each fill advanced start[c] to the start of cell c + 1; shift back.
   for (std::size_t c = ncell; c > 0; --c) {
     astart[c] = astart[c - 1];

@@ -144,7 +144,10 @@ class KernelPorosityEstimator {
   // `size_to_diameter` is 1 for diameters, 2 for radii (`size_name` in messages).
   void load_points(const double* xyz, const double* sizes, double size_to_diameter,
                    const char* size_name, std::size_t n_total) const;
-  void sums_of_loaded(std::size_t n_eval, std::vector<double>& sums) const;
+  // solid_sums and solid_sums_from_radii: load, then the sums.
+  void sums_of_sizes(const double* xyz, const double* sizes, double size_to_diameter,
+                     const char* size_name, std::size_t n_eval, std::size_t n_total,
+                     std::vector<double>& sums) const;
 
   PorosityOptions options_;
   int axes_[3] = {0, 1, 2};  // working-frame axis k is input axis axes_[k] (2D: in-plane axes)
