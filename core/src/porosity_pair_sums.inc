@@ -248,54 +248,44 @@ void pair_sums_impl(const PairSumInput& in) {
               active_step(j, V::lanes(j, p + 1, act_end), V::lanes(j, p + 2, act_end));
               j += V::L;
             }
-            if (j < act_end) {
-              // Software-pipelined: each step computes the next step's distances and square
-              // roots before its own polynomial, so that the square root's latency (the
-              // longest link of the kernel) runs under independent work instead of holding
-              // the polynomial's operations in the scheduler (measured, bench/core/README.md).
+            // Software-pipelined loop over [j, end): each step computes the next step's
+            // distances and square roots before its own polynomial, so that the square root's
+            // latency (the longest link of the kernel) runs under independent work instead of
+            // holding the polynomial's operations in the scheduler (measured,
+            // bench/core/README.md). `step` gets both points' r² and q of one step.
+            auto pipelined = [&](std::size_t j, std::size_t end, auto&& step) {
+              if (j >= end) return;
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
               typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
-              for (; j < act_end; j += V::L) {
+              for (; j < end; j += V::L) {
                 typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
-                if (j + V::L < act_end) {
+                if (j + V::L < end) {
                   squared_distances(j + V::L, r2a_next, r2b_next);
                   qa_next = V::sqrt(r2a_next);
                   qb_next = V::sqrt(r2b_next);
                 }
-                const typename V::vec ka = V::select(V::less(r2a, s2), poly(qa));
-                const typename V::vec kb = V::select(V::less(r2b, s2), poly(qb));
-                const typename V::vec w = V::load(bw + j);
-                parta = V::fmadd(ka, w, parta);
-                partb = V::fmadd(kb, w, partb);
-                V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
+                step(j, r2a, r2b, qa, qb);
                 r2a = r2a_next;
                 r2b = r2b_next;
                 qa = qa_next;
                 qb = qb_next;
               }
-            }
-            if (act_end < pas_end) {  // pipelined as above
-              j = act_end;
-              typename V::vec r2a, r2b;
-              squared_distances(j, r2a, r2b);
-              typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
-              for (; j < pas_end; j += V::L) {
-                typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
-                if (j + V::L < pas_end) {
-                  squared_distances(j + V::L, r2a_next, r2b_next);
-                  qa_next = V::sqrt(r2a_next);
-                  qb_next = V::sqrt(r2b_next);
-                }
-                const typename V::vec w = V::load(bw + j);
-                parta = V::fmadd(V::select(V::less(r2a, s2), poly(qa)), w, parta);
-                partb = V::fmadd(V::select(V::less(r2b, s2), poly(qb)), w, partb);
-                r2a = r2a_next;
-                r2b = r2b_next;
-                qa = qa_next;
-                qb = qb_next;
-              }
-            }
+            };
+            using vec = typename V::vec;
+            pipelined(j, act_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+              const vec ka = V::select(V::less(r2a, s2), poly(qa));
+              const vec kb = V::select(V::less(r2b, s2), poly(qb));
+              const vec w = V::load(bw + j);
+              parta = V::fmadd(ka, w, parta);
+              partb = V::fmadd(kb, w, partb);
+              V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
+            });
+            pipelined(act_end, pas_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+              const vec w = V::load(bw + j);
+              parta = V::fmadd(V::select(V::less(r2a, s2), poly(qa)), w, parta);
+              partb = V::fmadd(V::select(V::less(r2b, s2), poly(qb)), w, partb);
+            });
             A[first + p] += V::sum(parta) + self * wa;
             A[first + p + 1] += V::sum(partb) + self * wb;
           }
