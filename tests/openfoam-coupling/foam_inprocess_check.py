@@ -377,7 +377,8 @@ def main():
             c, '"in.microRiser"', '"constant"'), ["demInput", "is not a file"])
     elif MODE == "drag-law-mismatch":
         bad_input("drag_law_mismatch", lambda c: edit(
-            os.path.join(c, "in.microRiser"), "drag_law PCDD", "drag_law WenYu"), ["drag_law"])
+            os.path.join(c, "in.microRiser"), "variable        drag_law index PCDD",
+            "variable        drag_law index WenYu"), ["drag_law"])
     elif MODE in ("dem-error", "dem-error-np2"):
         # A LIGGGHTS ERROR in the middle of the coupled run (a division by zero in a variable
         # printed at step 40 of 80): the whole program stops non-zero, on 1 or 2 ranks.

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""pressureDrop.py TIME U_IN LAW: prints one table row: the bed's pressure drop from the
-latest pcddFoam run (mean p over the first cell row; outlet p = 0), the bed's mean porosity
-(cells wholly inside the bed), and Ergun's equation at that porosity."""
+"""pressureDrop.py TIME U_IN LAW [--json WALL CPU]: prints one table row: the bed's pressure
+drop from the latest pcddFoam run (mean p over the first cell row; outlet p = 0), the bed's
+mean porosity (cells wholly inside the bed), and Ergun's equation at that porosity; with
+--json the same as one JSON object (dp, eps, ergun, and WALL, CPU as cost_wall, cost_cpu)."""
+import json
 import re
 import sys
 
@@ -24,5 +26,9 @@ dp = RHO * sum(p[c] for c in inlet) / len(inlet)
 eps = sum(a[c] for c in bed) / len(bed)
 ergun = (150 * (1 - eps) ** 2 * MU * u / (eps ** 3 * D ** 2)
          + 1.75 * (1 - eps) * RHO * u ** 2 / (eps ** 3 * D)) * L
-print("%-16s %6.2f %9.4f %12.2f %12.2f %+8.2f %%" % (law, u, eps, dp, ergun,
-                                                    100 * (dp - ergun) / ergun))
+if sys.argv[4:5] == ["--json"]:
+    print(json.dumps({"dp": dp, "eps": eps, "ergun": ergun, "cost_wall": float(sys.argv[5]),
+                      "cost_cpu": float(sys.argv[6])}))
+else:
+    print("%-16s %6.2f %9.4f %12.2f %12.2f %+8.2f %%" % (law, u, eps, dp, ergun,
+                                                        100 * (dp - ergun) / ergun))

@@ -9,13 +9,14 @@
     hydrostatic pressure gradient of the still gas (rho grad p = rho_g g, 1e-6).
 usage: check.py SETTLING_REFERENCE"""
 import glob
+import json
 import os
 import re
 import subprocess
 import sys
 
 D, RHO_P, RHO_G, MU, G = 54e-6, 930.0, 1.28, 1.7e-5, 9.81
-DT_OUT = 1e-3  # thermo every 100 DEM steps of 1e-5 s
+DT_OUT = 1e-3  # thermo every 1 ms (Allrun: thermo_every DEM steps)
 failures = []
 
 
@@ -110,6 +111,14 @@ print(f"rho grad p between cell layers: {min(grads):.6f} .. {max(grads):.6f} Pa/
 if err_p > 1e-3:
     failures.append("the still gas is not hydrostatic")
 
+# The numbers for tools/study (tutorials/settlingSphere/study): check.json, written whether or
+# not the checks pass (a study also runs settings outside the limits).
+out = {"v_terminal": v_end, "u_t_root": u_t, "terminal_error": err_t, "history_error": worst,
+       "momentum_error": err_m, "failures": failures}
+if os.path.exists("log.run_time"):
+    out["cost_wall"], out["cost_cpu"] = map(float, open("log.run_time").read().split())
+with open("check.json", "w") as f:
+    json.dump(out, f)
 for f in failures:
     print("FAIL: " + f)
 sys.exit(1 if failures else 0)
