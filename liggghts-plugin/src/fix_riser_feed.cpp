@@ -165,7 +165,19 @@ void FixRiserFeed::setup(int /*vflag*/) {
     clock_atime_ = update->atime;
     clock_atimestep_ = static_cast<long>(update->atimestep);
     clock_dt_ = update->dt;
+  } else if (saved_step_ >= 0) {
+    // The first run after read_restart, resumed at another step number than the one saved
+    // (reset_timestep, e.g. with another DEM step): the saved time is the origin of its clock.
+    if (update->ntimestep != saved_step_) {
+      clock_atime_ += static_cast<double>(saved_step_ - clock_atimestep_) * clock_dt_;
+      clock_atimestep_ = static_cast<long>(update->ntimestep);
+      clock_dt_ = update->dt;
+    }
+    saved_step_ = -1;  // later runs of the script continue this clock
   }
+  // The next check from this run's first step (the step may have been reset since the fix
+  // was defined: a check step left from before would stop the checks until it is reached).
+  check_step_ = (update->ntimestep / nevery) * nevery + nevery;
   if (initial_ < 0) {
     initial_ = static_cast<long>(atom->natoms);
     last_time_ = now();
@@ -382,11 +394,11 @@ double FixRiserFeed::compute_vector(int i) {
 
 // Global restart state, written by rank 0 and read by every rank. Layout (doubles, then the
 // random stream as text): version, removed, fed, mass removed, initial count, time of the
-// last check, flux-file lines, the clock (atime, atimestep, dt), queue length Q, text length L;
-// Q records of 6 values; L bytes.
+// last check, flux-file lines, the clock (atime, atimestep, dt), queue length Q, text length L,
+// and from version 2 on the step written at; Q records of 6 values; L bytes.
 namespace {
-constexpr double kRestartVersion = 1.0;
-constexpr std::size_t kRestartHead = 12;
+constexpr double kRestartVersion = 2.0;
+constexpr std::size_t kRestartHead = 13;
 constexpr std::size_t kWaitingValues = 6;
 }  // namespace
 
@@ -405,7 +417,8 @@ void FixRiserFeed::write_restart(FILE* fp) {
   std::vector<double> values = {kRestartVersion, double(removed_), double(fed_), mass_removed_,
                                 double(initial_), last_time_, double(lines_written_),
                                 clock[0], clock[1], clock[2],
-                                double(queue_.size()), double(text.size())};
+                                double(queue_.size()), double(text.size()),
+                                double(update->ntimestep)};
   for (const Waiting& w : queue_)
     values.insert(values.end(), {w.tag, w.type, w.mask, w.radius, w.rmass, w.density});
   std::vector<char> bytes(values.size() * sizeof(double) + text.size());
@@ -420,11 +433,16 @@ void FixRiserFeed::write_restart(FILE* fp) {
 
 void FixRiserFeed::restart(char* buf) {
   double head[kRestartHead];
-  std::memcpy(head, buf, sizeof head);
-  if (head[0] != kRestartVersion)
+  double version = 0.0;
+  std::memcpy(&version, buf, sizeof version);
+  // Version 1 (no saved step) is read too: its head is one value shorter.
+  if (version != kRestartVersion && version != 1.0)
     fatal(error, std::string(kStyle) + ": the restart file holds riser/feed state of version " +
-                     std::to_string(head[0]) + ", this build reads version " +
+                     std::to_string(version) + ", this build reads versions 1 and " +
                      std::to_string(kRestartVersion));
+  const std::size_t head_size = version == 1.0 ? kRestartHead - 1 : kRestartHead;
+  std::memcpy(head, buf, head_size * sizeof(double));
+  saved_step_ = version == 1.0 ? -1 : static_cast<long>(head[12]);
   removed_ = static_cast<long>(head[1]);
   fed_ = static_cast<long>(head[2]);
   mass_removed_ = head[3];
@@ -437,7 +455,7 @@ void FixRiserFeed::restart(char* buf) {
   const auto queued = static_cast<std::size_t>(head[10]);
   const auto text_size = static_cast<std::size_t>(head[11]);
   std::vector<double> records(queued * kWaitingValues);
-  const char* p = buf + sizeof head;
+  const char* p = buf + head_size * sizeof(double);
   if (!records.empty()) std::memcpy(records.data(), p, records.size() * sizeof(double));
   p += records.size() * sizeof(double);
   queue_.clear();

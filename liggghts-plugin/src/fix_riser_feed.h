@@ -76,6 +76,10 @@ class FixRiserFeed : public LAMMPS_NS::Fix {
   // restart (LIGGGHTS 3.8's read_restart starts its clock at 0 again).
   double clock_atime_ = 0.0, clock_dt_ = 0.0;
   long clock_atimestep_ = 0;
+  // The step the restart file was written at (-1: unknown, a version-1 file): a resumed run
+  // that starts at another step (reset_timestep, e.g. with another DEM step) starts its clock
+  // there at the saved time (used at the first setup after the restart only).
+  long saved_step_ = -1;
 };
 
 }  // namespace pcdd::liggghts

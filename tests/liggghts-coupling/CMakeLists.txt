@@ -40,6 +40,11 @@ pcdd_coupling_test(riser_feed ${_feed} serial ${_pcdd} ${_inputs} ${_work}/riser
 pcdd_coupling_test(riser_feed_waiting_mpi ${_feed} waiting-mpi ${_pcdd} ${_inputs} ${_work}/riser_feed_mpi)
 set_tests_properties(liggghts_coupling.riser_feed_waiting_mpi PROPERTIES PROCESSORS 2)
 pcdd_coupling_test(riser_feed_coupled ${_feed} coupled ${_pcdd} ${_inputs} ${_work}/riser_feed_coupled ${_peer})
+# Resumed at another step number with another DEM step (reset_timestep after read_restart):
+# the checks go on and the flux file's clock continues from the saved time.
+pcdd_coupling_test(riser_feed_resume_new_step
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/feed_resume_check.py ${_pcdd} ${_inputs}
+  ${_work}/riser_feed_resume)
 
 # Bad input: one ctest per case; the ERROR line must name the keyword.
 function(pcdd_coupling_bad_input name fixline expected)

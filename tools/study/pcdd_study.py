@@ -46,7 +46,7 @@ def load_spec(path):
         if key not in spec:
             fail(f"the spec {path} has no '{key}' entry (see tools/study/README.md)")
     known = {"title", "case", "run", "observe", "timeout", "env", "settings", "reference",
-             "sweep", "variant", "noise", "error", "copy_ignore", "repeat"}
+             "sweep", "variant", "noise", "error", "copy_ignore", "repeat", "cost"}
     for key in spec:
         if key not in known:
             fail(f"the spec {path} has an unknown entry '{key}' (known: {', '.join(sorted(known))})")

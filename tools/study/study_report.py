@@ -1,5 +1,6 @@
-"""Tables (CSV, markdown) and plots (PNG: error against wall time, Pareto front marked) of a
-study's results."""
+"""Tables (CSV, markdown) and plots (PNG: error against run time, Pareto front marked) of a
+study's results. The cost axis is the spec's `cost`: "wall" (default) or "cpu" (the robust
+figure on a shared machine: other processes stretch the wall time, not the CPU time)."""
 import csv
 import math
 import os
@@ -38,21 +39,24 @@ def _setting_names(records):
     return names
 
 
-def _fronts(records, errors):
+def _fronts(records, errors, cost):
     ok = [i for i, r in enumerate(records) if r["status"] == "ok"]
     out = {}
     for e in errors:
         pts = []
         for i in ok:
             v = records[i]["errors"].get(e["name"])
-            pts.append((records[i]["wall"], v if isinstance(v, (int, float)) else math.nan))
+            pts.append((records[i][cost], v if isinstance(v, (int, float)) else math.nan))
         out[e["name"]] = {ok[k] for k in pareto(pts)}
     return out
 
 
 def write(spec, records, errors, workdir):
     settings = _setting_names(records)
-    fronts = _fronts(records, errors)
+    cost = spec.get("cost", "wall")
+    if cost not in ("wall", "cpu"):
+        raise SystemExit(f"pcdd-study: ERROR: cost = '{cost}': wall or cpu")
+    fronts = _fronts(records, errors, cost)
     ref = next(r for r in records if r["role"] == "reference")
     with open(os.path.join(workdir, "results.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -60,14 +64,14 @@ def write(spec, records, errors, workdir):
                     "status", *[e["name"] for e in errors]])
         for r in records:
             w.writerow([r["name"], r["role"], *[r["settings"].get(s, "") for s in settings],
-                        f"{r['wall']:.3f}", f"{r['cpu']:.3f}", f"{ref['wall'] / r['wall']:.3f}",
+                        f"{r['wall']:.3f}", f"{r['cpu']:.3f}", f"{ref[cost] / r[cost]:.3f}",
                         r["status"], *[r["errors"].get(e["name"]) for e in errors]])
     lines = [f"# {spec.get('title', 'study')}", "",
              "Errors: " + "; ".join(
                  f"**{e['name']}** = {e['kind']} of `{e['observable']}` against "
                  f"{e['against'] if e['against'] != 'reference' else 'the reference'}"
                  for e in errors) + ".",
-             "Speed-up: the reference's wall time over the variant's. "
+             f"Speed-up: the reference's {cost} time over the variant's. "
              "◆ marks a variant on the Pareto front (no other variant is both faster and more "
              "accurate) for that error.", ""]
     head = ["variant", *settings, "wall [s]", "CPU [s]", "speed-up", "status",
@@ -82,14 +86,14 @@ def write(spec, records, errors, workdir):
         lines.append("| " + " | ".join([
             r["name"] + (" (ref.)" if r["role"] == "reference" else ""),
             *[_fmt(r["settings"].get(s)) for s in settings],
-            f"{r['wall']:.1f}", f"{r['cpu']:.1f}", f"{ref['wall'] / r['wall']:.2f}",
+            f"{r['wall']:.1f}", f"{r['cpu']:.1f}", f"{ref[cost] / r[cost]:.2f}",
             r["status"], *errs]) + " |")
     with open(os.path.join(workdir, "results.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
-    _plots(spec, records, errors, fronts, workdir)
+    _plots(spec, records, errors, fronts, workdir, cost)
 
 
-def _plots(spec, records, errors, fronts, workdir):
+def _plots(spec, records, errors, fronts, workdir, cost):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -98,7 +102,7 @@ def _plots(spec, records, errors, fronts, workdir):
         print("pcdd-study: no matplotlib (the distribution's python3-matplotlib): no plots")
         return
     for e in errors:
-        pts = [(i, r["wall"], r["errors"].get(e["name"])) for i, r in enumerate(records)
+        pts = [(i, r[cost], r["errors"].get(e["name"])) for i, r in enumerate(records)
                if r["status"] == "ok" and isinstance(r["errors"].get(e["name"]), (int, float))
                and math.isfinite(r["errors"].get(e["name"]))]
         if not pts:
@@ -114,7 +118,7 @@ def _plots(spec, records, errors, fronts, workdir):
             ax.plot(wall, y, marker, color="C3" if on else "C0", ms=11 if marker == "*" else 6)
             label = r["name"] + (" (reference)" if r["role"] == "reference" else "")
             ax.annotate(label, (wall, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
-        front = sorted((records[i]["wall"], max(records[i]["errors"][e["name"]], floor))
+        front = sorted((records[i][cost], max(records[i]["errors"][e["name"]], floor))
                        for i in fronts[e["name"]])
         if front:
             ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="C3",
@@ -124,7 +128,7 @@ def _plots(spec, records, errors, fronts, workdir):
         if not positive or floor < min(v for _, _, v in pts if v > 0):
             ax.axhline(floor, color="0.7", lw=0.5, ls=":")
             ax.text(ax.get_xlim()[0], floor, " 0", va="bottom", fontsize=7, color="0.4")
-        ax.set_xlabel("wall time [s]")
+        ax.set_xlabel(f"{'wall' if cost == 'wall' else 'CPU'} time [s]")
         ax.set_ylabel(f"{e['name']} ({e['kind']})")
         ax.set_title(f"{spec.get('title', 'study')}: {e['name']}", fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
