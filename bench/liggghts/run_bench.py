@@ -4,7 +4,9 @@ steps, run side by side with
   1. stock `liggghts`
   2. `pcdd-liggghts`, no pcdd style in the script
   3. `pcdd-liggghts` + fix cohesion/hamaker (particle-particle and three walls)
-  4. `pcdd-liggghts` + fix cohesion/hamaker + fix porosity/kernel every 8 steps
+  4. `pcdd-liggghts` + fix cohesion/hamaker + fix porosity/kernel every 8 steps (and every N
+     for each N of --porosity-every, e.g. 80: the riser tutorial's default of
+     doc/accuracy-and-cost.md, once per coupling step of 2e-5 s)
 on two particle sets: the riser's initial random fill through the whole 40 mm (solid area
 fraction 0.19) and a denser fill of the lowest 20 mm (0.38). Each case runs REPEAT times; the
 smallest CPU time (user + system of the LIGGGHTS processes, from the OS) and the smallest
@@ -16,7 +18,7 @@ machine's load hits all cases alike. With --baseline OLD_PCDD_EXE the pcdd cases
 with that binary (e.g. a build of the previous commit), interleaved with the others.
 
 usage: run_bench.py STOCK_EXE PCDD_EXE WORKDIR [--steps N] [--repeat R] [--np P]
-                    [--baseline OLD_PCDD_EXE]"""
+                    [--baseline OLD_PCDD_EXE] [--porosity-every N,N,...]"""
 import argparse
 import os
 import re
@@ -26,8 +28,9 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MAKE = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
+# (name, binary, cohesion on, porosity evaluated every N steps or 0 = off)
 CASES = [("stock liggghts", "stock", 0, 0), ("pcdd-liggghts, no new styles", "pcdd", 0, 0),
-         ("+ cohesion/hamaker", "pcdd", 1, 0), ("+ cohesion/hamaker + porosity/kernel every 8", "pcdd", 1, 1)]
+         ("+ cohesion/hamaker", "pcdd", 1, 0), ("+ cohesion/hamaker + porosity/kernel every 8", "pcdd", 1, 8)]
 BEDS = [("riser fill, 40 mm", 40e-3), ("dense fill, 20 mm", 20e-3)]
 
 
@@ -48,15 +51,18 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--baseline", help="a second pcdd-liggghts (e.g. the previous commit's)")
+    p.add_argument("--porosity-every", default="",
+                   help="more porosity intervals to run (comma-separated DEM steps, e.g. 80)")
     a = p.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
     # Paths with a directory part are made absolute: the runs start in WORKDIR.
     exe = {k: os.path.abspath(v) if v and os.sep in v else v
            for k, v in {"stock": a.stock, "pcdd": a.pcdd, "baseline": a.baseline}.items()}
-    cases = list(CASES)
+    cases = list(CASES) + [(f"+ cohesion/hamaker + porosity/kernel every {n}", "pcdd", 1, int(n))
+                           for n in a.porosity_every.split(",") if n.strip()]
     if a.baseline:
         cases += [(name + " [baseline binary]", "baseline", coh, por)
-                  for name, which, coh, por in CASES if which == "pcdd"]
+                  for name, which, coh, por in cases if which == "pcdd"]
     lines = [f"{a.steps} DEM steps, 8230 particles, {a.np} MPI process(es), best of {a.repeat}", "",
              "| particle set | case | CPU time [s] | CPU ratio to stock | loop (wall) time [s] | wall ratio |",
              "|---|---|---|---|---|---|"]
@@ -71,7 +77,8 @@ def main():
             for name, which, coh, por in cases:
                 cmd = [exe[which], "-in", os.path.join(HERE, "in.riser_bench"), "-log", "none",
                        "-var", "data", data, "-var", "nsteps", str(a.steps),
-                       "-var", "cohesion", str(coh), "-var", "porosity", str(por)]
+                       "-var", "cohesion", str(coh), "-var", "porosity", str(int(por > 0)),
+                       "-var", "porosity_every", str(max(por, 1))]
                 if a.np > 1:
                     cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
                 before = resource.getrusage(resource.RUSAGE_CHILDREN)

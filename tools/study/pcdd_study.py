@@ -109,7 +109,9 @@ def run_variant(spec, spec_dir, name, values, workdir, timeout):
     case = os.path.normpath(os.path.join(spec_dir, spec["case"]))
     if not os.path.isdir(case):
         fail(f"case folder {case} does not exist")
-    dest = os.path.join(workdir, "runs", name.replace("/", "_"))
+    # A folder name OpenFOAM accepts (no spaces, no quotes): other characters become '_'.
+    safe = "".join(c if c.isalnum() or c in "._=+-" else "_" for c in name)
+    dest = os.path.join(workdir, "runs", safe)
     shutil.rmtree(dest, ignore_errors=True)
     ignore = shutil.ignore_patterns(*spec.get("copy_ignore", []))
     shutil.copytree(case, dest, symlinks=True, ignore=ignore)

@@ -40,7 +40,8 @@ def _setting_names(records):
 
 
 def _fronts(records, errors, cost):
-    ok = [i for i, r in enumerate(records) if r["status"] == "ok"]
+    # The noise run is the reference on another fill, not a setting to choose: not on a front.
+    ok = [i for i, r in enumerate(records) if r["status"] == "ok" and r["role"] != "noise"]
     out = {}
     for e in errors:
         pts = []
@@ -103,7 +104,7 @@ def _plots(spec, records, errors, fronts, workdir, cost):
         return
     for e in errors:
         pts = [(i, r[cost], r["errors"].get(e["name"])) for i, r in enumerate(records)
-               if r["status"] == "ok" and isinstance(r["errors"].get(e["name"]), (int, float))
+               if r["status"] == "ok" and r["role"] != "noise" and isinstance(r["errors"].get(e["name"]), (int, float))
                and math.isfinite(r["errors"].get(e["name"]))]
         if not pts:
             continue
@@ -116,7 +117,7 @@ def _plots(spec, records, errors, fronts, workdir, cost):
             on = i in fronts[e["name"]]
             marker = "*" if r["role"] == "reference" else ("D" if on else "o")
             ax.plot(wall, y, marker, color="C3" if on else "C0", ms=11 if marker == "*" else 6)
-            label = r["name"] + (" (reference)" if r["role"] == "reference" else "")
+            label = r["name"] + (" (reference)" if r["role"] == "reference" and r["name"] != "reference" else "")
             ax.annotate(label, (wall, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
         front = sorted((records[i][cost], max(records[i]["errors"][e["name"]], floor))
                        for i in fronts[e["name"]])

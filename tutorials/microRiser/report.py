@@ -22,6 +22,37 @@ def table(path):
     return rows
 
 
+def settings(path):
+    """report/settings.dat (Allrun): the run's settings; the paper's if the file is missing."""
+    out = {"dt_cfd": "2e-6", "dem_dt": "2.5e-7", "steps_per_gas_step": "8", "porosity_every": "8",
+           "h": "135e-6", "porosity": "kernel", "drag": "PCDD", "feed_every": "8"}
+    try:
+        for line in open(path):
+            k, v = line.split()
+            out[k] = v
+    except OSError:
+        pass
+    return out
+
+
+# The error budget of the settings the study measured (doc/accuracy-and-cost.md), keyed by
+# (dt_cfd, porosity every, h, porosity source, DEM step, drag law).
+MEASURED = {
+    (2e-6, 8, 135e-6, "kernel", 2.5e-7, "PCDD"):
+        "These are the paper's settings (DESIGN 1.5, `./Allrun --paper`), the reference of the "
+        "error-against-run-time study (doc/accuracy-and-cost.md).",
+    (2e-5, 80, 135e-6, "kernel", 2.5e-7, "PCDD"):
+        "These are the tutorial's defaults, chosen from the error-against-run-time study "
+        "(doc/accuracy-and-cost.md): against DESIGN 1.5's settings (Δt_CFD 2e-6 s, ε_i every 8 "
+        "steps), over a 4 ms window from a state at 10 ms, the kernel porosity differs by 0.06 % "
+        "RMS (1.2 % max: particles re-fed since the last evaluation; the drag by 1.7–2.4× that), "
+        "the outlet flux by 0.6 % (0.14 of the spread between two random fills), the axial "
+        "porosity by 0.03 % (0.06), the inlet pressure by 3.5 % (1.2) and the mean particle "
+        "velocity by 0.36 % (1.6); the run takes 2.5× less CPU time. `./Allrun --paper` runs "
+        "DESIGN 1.5's settings.",
+}
+
+
 def demo_value(text, pattern, name):
     m = re.search(pattern, text)
     if not m:
@@ -68,8 +99,22 @@ def main():
     out = []
     p = out.append
     p("# microRiser report (DESIGN 1.5, coupled pcddFoam + pcdd-liggghts)\n")
-    p(f"Simulated time {t_end:g} s ({round(t_end / 2.5e-7)} DEM steps, {round(t_end / 2e-6)} gas steps), "
+    st = settings(f"{stats}/settings.dat")
+    dem_dt, dt_cfd = float(st["dem_dt"]), float(st["dt_cfd"])
+    p(f"Simulated time {t_end:g} s ({round(t_end / dem_dt)} DEM steps, {round(t_end / dt_cfd)} gas steps), "
       f"wall time {wall:.0f} s ({wall / (t_end * 1e3):.1f} s per simulated ms).\n")
+    p("## Settings and their measured error\n")
+    p("| setting | value |\n|---|---|")
+    p(f"| gas step = coupling interval Δt_CFD | {dt_cfd:g} s ({st['steps_per_gas_step']} DEM steps) |")
+    p(f"| DEM step | {dem_dt:g} s |")
+    p(f"| kernel porosity ε_i evaluated every | {st['porosity_every']} DEM steps |")
+    p(f"| smoothing length h | {float(st['h']):g} m = {float(st['h']) / 54e-6:g} d_p |")
+    p(f"| porosity fed to the drag law {st['drag']} | {st['porosity']} |")
+    p(f"| outlet checked every | {st['feed_every']} DEM steps |\n")
+    key = (dt_cfd, int(st["porosity_every"]), float(st["h"]), st["porosity"], dem_dt, st["drag"])
+    p(MEASURED.get(key, "These settings are not a point of the study in doc/accuracy-and-cost.md: "
+                        "their error is not measured (run tools/study with "
+                        "tutorials/microRiser/study/riser.toml and a variant of them).") + "\n")
     if t_end < 0.1:
         p(f"**A short run.** {t_end * 1e3:g} ms is far from a developed riser: a particle carried at "
           f"1.7 m/s needs ~24 ms to cross 40 mm, and the full case runs 0.5 s (`./Allrun --full`). "
