@@ -77,7 +77,12 @@ def riser_case(name, transport, nsteps, seed=1, dump_every=None):
              f"(2.5 10 {z}) (0 10 {z})")
     edit(os.path.join(case, "system", "blockMeshDict"), "(10 160 1)", "(10 40 1)")
     control = os.path.join(case, "system", "controlDict")
-    edit(control, "writePrecision  10;", "writePrecision  17;")
+    # All digits in the gas writes (the tutorial already writes 17).
+    text_ = open(control).read()
+    text_, n = re.subn(r"(?m)^writePrecision\s+[^;]*;", "writePrecision  17;", text_)
+    if n != 1:
+        fail(f"{control} has {n} writePrecision entries, expected 1")
+    open(control, "w").write(text_)
     t_end = nsteps * DEM_DT
     text_, n = re.subn(r"(?m)^endTime\s+[^;]*;", f"endTime         {t_end:.10g};", open(control).read())
     text_, m = re.subn(r"(?m)^writeInterval\s+[^;]*;", f"writeInterval   {nsteps // 8};", text_)
