@@ -19,7 +19,11 @@ gas = G, the gas side's particle work (mapping, deposition, exchange) = F's minu
 Each variant runs REPEAT times (interleaved); the median and the range are reported.
 
 usage: run_bench.py STOCK_LIGGGHTS PCDD_LIGGGHTS UNIFORM_GAS_PEER PCDDFOAM WORKDIR
-                    [--time 0.002] [--repeat 3] [--only A,B,...]
+                    [--time 0.002] [--repeat 3] [--only A,B,...] [--ratio 8]
+--ratio N: DEM steps per gas step (the coupling interval N x 2.5e-7 s); the porosity is evaluated
+and the outlet checked once per coupling interval (the outlet at most every 80 steps = 20 us),
+as tutorials/microRiser/Allrun does. 8 = DESIGN 1.5's 2e-6 s; 80 = the tutorial's default 2e-5 s
+(doc/accuracy-and-cost.md).
 Needs WM_PROJECT_DIR for pcddFoam (default /usr/share/openfoam) and blockMesh on PATH."""
 import argparse
 import os
@@ -105,6 +109,7 @@ def foam_case(work, name, source_none=False, nsteps=0):
     control = os.path.join(case, "system", "controlDict")
     text = open(control).read()
     text = re.sub(r"(?m)^endTime\s+[^;]*;", f"endTime         {nsteps * DT_DEM!r};", text)
+    text = re.sub(r"(?m)^deltaT\s+[^;]*;", f"deltaT          {RATIO * DT_DEM!r};", text)
     text = re.sub(r"(?m)^writeInterval\s+[^;]*;", f"writeInterval   {10 * nsteps};", text)  # no writes
     open(control, "w").write(text)
     if source_none:
@@ -149,6 +154,9 @@ def run_variant(key, a, exe, work, data, rep):
         res.update(foam_times(os.path.join(case, "log.pcddFoam")))
         return res
     sw = dict(VARIANTS[key][1])
+    # Porosity once per coupling interval, the outlet at most every 20 us (as the tutorial).
+    sw["every"] = RATIO
+    sw["feed_every"] = max(k for k in range(1, min(RATIO, 80) + 1) if RATIO % k == 0)
     if key == "H":
         case = foam_case(work, f"{key}_{rep}_case", nsteps=nsteps)
         in_process_source(case, data, nsteps, sw)
@@ -222,7 +230,12 @@ def main():
     p.add_argument("--time", type=float, default=0.002)
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--only", default="A,B,C,D,E,F,G")
+    p.add_argument("--ratio", type=int, default=8, help="DEM steps per gas step (coupling interval)")
     a = p.parse_args()
+    global RATIO
+    RATIO = a.ratio
+    if RATIO < 1:
+        raise SystemExit("run_bench.py: --ratio must be a whole number >= 1")
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     # Paths with a directory part are made absolute: the programs start in the case folders.
     exe = {k: os.path.abspath(v) if os.sep in v else v
