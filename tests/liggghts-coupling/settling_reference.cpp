@@ -7,7 +7,8 @@
 //   settling_reference D RHO_P RHO_G MU G T_END DT_OUT [LAW EPS]
 //     → "terminal U_T" then "t v" lines. Without LAW: Schiller–Naumann at ε = 1 and U_T from
 //     the published-correlation root; with LAW EPS: that core drag law at porosity EPS and U_T
-//     the root of β(EPS, u) u = (ρ_p − ρ_g) V_p g by bisection (β >= 3π μ d here).
+//     the root of β(EPS, u) u = (ρ_p − ρ_g) V_p g by bisection, bracketed from the Stokes
+//     velocity up (a law may drag less than Stokes: Ergun's inertial term alone as ε → 1).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +38,15 @@ int main(int argc, char** argv) {
     u_t = pcdd::terminal_velocity_schiller_naumann({d, rho_p, rho_g, mu, g});
   } else {
     const double weight = (rho_p - rho_g) * vol * g;
+    // Bracket the root from the Stokes velocity up: a law may drag less than Stokes (Ergun as
+    // eps -> 1 keeps only its inertial term), so the upper end doubles until it drags more.
     double lo = 0.0, hi = weight / (3.0 * pi * mu * d);
+    for (int k = 0; k < 60 && law->beta({eps, hi, d, rho_g, mu}) * hi < weight; ++k) hi *= 2.0;
+    if (law->beta({eps, hi, d, rho_g, mu}) * hi < weight) {
+      std::fprintf(stderr, "settling_reference: %s at eps = %g never carries the weight below %g m/s\n",
+                   argv[8], eps, hi);
+      return 1;
+    }
     for (int it = 0; it < 200; ++it) {
       const double mid = 0.5 * (lo + hi);
       (law->beta({eps, mid, d, rho_g, mu}) * mid < weight ? lo : hi) = mid;

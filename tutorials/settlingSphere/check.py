@@ -7,9 +7,10 @@
     (round-off, 1e-12 relative), and the DEM's own impulse total = what the gas side received,
   * how much the particle drags the gas along (largest gas speed / terminal velocity) and the
     hydrostatic pressure gradient of the still gas (rho grad p = rho_g g, 1e-6).
-usage: check.py SETTLING_REFERENCE"""
+usage: check.py SETTLING_REFERENCE [DRAG_LAW]   (default SchillerNaumann: the published root)"""
 import glob
 import json
+import math
 import os
 import re
 import subprocess
@@ -49,8 +50,14 @@ def internal_field(path):
 
 rows = thermo("log.liggghts")
 t_end = rows[-1]["Time"]
+# Another drag law (Allrun's PCDD_SETTLING_DRAG): the reference integrates that law of
+# pcdd::core and takes its own terminal velocity (the root of beta u = buoyant weight) at the
+# porosity of the particle's cell (the sphere wholly inside one 5 x 5 x 10 mm cell).
+LAW = sys.argv[2] if len(sys.argv) > 2 else "SchillerNaumann"
+EPS_CELL = 1 - math.pi * D ** 3 / 6 / (5e-3 * 5e-3 * 10e-3)
+law_args = [] if LAW == "SchillerNaumann" else [LAW, repr(EPS_CELL)]
 ref = subprocess.run([sys.argv[1], str(D), str(RHO_P), str(RHO_G), str(MU), str(G), repr(t_end),
-                      str(DT_OUT)], stdout=subprocess.PIPE, text=True, check=True, timeout=60)
+                      str(DT_OUT)] + law_args, stdout=subprocess.PIPE, text=True, check=True, timeout=60)
 lines = ref.stdout.split("\n")
 u_t = float(lines[0].split()[1])
 history = [tuple(map(float, l.split())) for l in lines[1:] if l.strip()]
@@ -66,11 +73,17 @@ v_end = -rows[-1]["v1z"]
 err_t = abs(v_end - u_t) / u_t
 print(f"settled {t_end:g} s = {t_end / (RHO_P * D * D / (18 * MU)):.1f} Stokes relaxation times, "
       f"fell {(rows[0]['z1'] - rows[-1]['z1']) * 1e3:.3f} mm")
-print(f"terminal velocity: coupled {v_end:.6g} m/s, Schiller-Naumann root {u_t:.6g} m/s, "
+print(f"terminal velocity: coupled {v_end:.6g} m/s, {LAW} root {u_t:.6g} m/s, "
       f"relative difference {err_t:.2e} (limit 1e-2)")
 print(f"velocity history: largest relative difference to the RK4 solution {worst:.2e} at "
       f"t = {worst_t:g} s over {len(rows) - 1} samples (limit 2e-2)")
-if err_t > 0.01:
+# A law without a single-sphere limit (Ergun's beta ~ (1 - eps) -> 0 as eps -> 1: a packed-bed
+# law) has a terminal velocity the run never approaches; its history is still checked.
+reached = t_end > 5 * u_t / G
+if not reached:
+    print(f"{LAW}: its terminal velocity {u_t:.4g} m/s takes > {u_t / G:.3g} s to approach "
+          f"(no single-sphere limit): the terminal velocity is not checked, the history is")
+elif err_t > 0.01:
     failures.append("terminal velocity off by more than 1 %")
 if worst > 0.02:
     failures.append("velocity history off by more than 2 %")
@@ -113,7 +126,7 @@ if err_p > 1e-3:
 
 # The numbers for tools/study (tutorials/settlingSphere/study): check.json, written whether or
 # not the checks pass (a study also runs settings outside the limits).
-out = {"v_terminal": v_end, "u_t_root": u_t, "terminal_error": err_t, "history_error": worst,
+out = {"drag_law": LAW, "terminal_reached": reached, "v_terminal": v_end, "u_t_root": u_t, "terminal_error": err_t, "history_error": worst,
        "momentum_error": err_m, "failures": failures}
 if os.path.exists("log.run_time"):
     out["cost_wall"], out["cost_cpu"] = map(float, open("log.run_time").read().split())
