@@ -170,7 +170,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("spec")
     ap.add_argument("--out")
-    ap.add_argument("--only", help="comma-separated variant names to (re-)run; others are kept")
+    ap.add_argument("--only", action="append",
+                    help="variant names to (re-)run, comma-separated or the option repeated; "
+                         "the others' results are kept")
     ap.add_argument("--replot", action="store_true", help="tables and plots from results.json")
     ap.add_argument("--keep", action="store_true", help="keep every variant's run folder")
     args = ap.parse_args()
@@ -193,7 +195,12 @@ def main():
             fail(f"--replot: no {results_path}")
         records = [old[n] for n, _, _ in variants if n in old]
     else:
-        only = set(args.only.split(",")) if args.only else None
+        only = None
+        if args.only:
+            names = {n for n, _, _ in variants}
+            only = set()
+            for item in args.only:  # a whole name (which may hold commas) or a comma list
+                only |= {item} if item in names else set(item.split(","))
         if only:
             unknown = only - {n for n, _, _ in variants}
             if unknown:
@@ -216,6 +223,9 @@ def main():
                 if rec["status"] != "ok":
                     break
                 again = run_variant(spec, spec_dir, n, v, workdir, timeout)
+                if again["status"] != "ok":  # a failed repeat's time says nothing
+                    rec["status"] = f"a repeat failed: {again['status']}"
+                    break
                 rec["wall"], rec["cpu"] = min(rec["wall"], again["wall"]), min(rec["cpu"], again["cpu"])
             rec["role"] = r
             records.append(rec)
@@ -225,9 +235,12 @@ def main():
             print(f"[study {k + 1}/{len(todo)}] {n}: {rec['status']}, wall {rec['wall']:.1f} s, "
                   f"CPU {rec['cpu']:.1f} s; {left} to go, ETA {eta / 60:.1f} min", flush=True)
             if rec["status"] != "ok":
-                print(f"    see {rec['log']} and {rec['folder']}"
-                      + (f"; observables: {rec['observe_error']}" if rec.get("observe_error") else ""),
-                      flush=True)
+                with open(rec["log"], errors="replace") as f:
+                    tail = [l.rstrip() for l in f.readlines()[-3:]]
+                print(f"    see {rec['log']} and {rec['folder']}; the run's last lines:\n      "
+                      + "\n      ".join(tail), flush=True)
+                if rec["exit"] == 0 and rec.get("observe_error"):
+                    print(f"    observables: {rec['observe_error']}", flush=True)
             if not args.keep and rec["status"] == "ok":
                 shutil.rmtree(rec["folder"], ignore_errors=True)
             kept = [old[x] for x in old if x not in {y["name"] for y in records}

@@ -14,8 +14,8 @@ with the reference run, with a true value, or with the reference's own run-to-ru
        | "rms_scaled"           rms(x - r) / rms(r) (profiles that pass through zero)
        | "noise"                |x - r| / |n - r| (lists: rms over rms), n the [noise] run:
                                 below 1, the difference is within the reference's own spread
-       | "value"                the observable itself (a number the case measured as an
-                                error, e.g. against a fresh evaluation on the same positions)
+       | "value"                |the observable| (a number the case measured as an error,
+                                e.g. against a fresh evaluation on the same positions)
 The reference against itself gives exactly 0 for every kind but a true value and "value"."""
 import math
 
@@ -80,7 +80,7 @@ def evaluate(errors, record, ref, noise):
         value = None
         if e["kind"] == "value":
             v = obs.get(e["observable"]) if isinstance(obs, dict) else None
-            out[e["name"]] = float(v) if isinstance(v, (int, float)) else None
+            out[e["name"]] = abs(float(v)) if isinstance(v, (int, float)) else None
             continue
         if isinstance(obs, dict) and e["observable"] in obs:
             x = obs[e["observable"]]

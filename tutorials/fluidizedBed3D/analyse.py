@@ -11,13 +11,22 @@ F_dist on the particles (fix wall/gran store_force, averaged over every DEM step
 particles' mean momentum change over the window:
     dp_bed = W/A - F_dist/A + N m_p dv_y/dt / A.
 --short: one run; exit 1 unless |dp_bed / (W/A) - 1| <= 2 % and |dp_bed / balance - 1| <= 2 %.
+Both modes write check.json (in the current folder) whether or not the checks pass: for the
+study runner (tools/study, study/bed3d.toml). --short: one object with dp_bed, dp_std,
+weight_per_area (W/A), weight_error = |dp_bed - W/A| / (W/A), balance, momentum_residual =
+|dp_bed / balance - 1| (and _signed), the distributor's share and the momentum change [Pa], the
+gas and DEM steps of the run, cost_wall / cost_cpu (the coupled part, from RUN/log.run_time) and
+failures (the checks failed, empty if none); the sweep: {"weight_per_area", "runs": [one such
+object per run], "failures"}.
 Sweep: writes sweep.dat (+ sweep.png); the fixed-bed line through 0 of the runs below Wen-Yu's
 U_mf, the measured U_mf where it meets the fluidised plateau, Wen-Yu's U_mf (pcdd::core via EXE);
 exit 1 unless every run above 1.5 x the measured U_mf meets the momentum balance within 2 %, and
 those whose bed is steady and off the distributor in the window (|F_dist/A| + |momentum change|
 <= 1 % of W/A) also meet dp_bed = W/A within 2 %; the others are reported as not steady."""
+import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -81,6 +90,54 @@ def analyse_run(run):
                 gap=gap, inertia=inertia, dist=dist, balance=balance)
 
 
+def run_steps(run):
+    """The run's gas step (controlDict deltaT), DEM step (thermo's Time / Step) and the contact
+    time fix coupling/pcdd reports (None if absent)."""
+    with open(os.path.join(run, "system/controlDict")) as f:
+        m = re.search(r"^deltaT\s+([^;\s]+)\s*;", f.read(), re.M)
+    dt_cfd = float(m.group(1)) if m else None
+    last = read_thermo(run)[-1]
+    dem_dt = last["Time"] / last["Step"] if last["Step"] > 0 else None
+    with open(os.path.join(run, "log.liggghts")) as f:
+        m = re.search(r"check contact time: t_c = (\S+) s", f.read())
+    t_c = float(m.group(1)) if m else None
+    return dt_cfd, dem_dt, t_c
+
+
+def run_cost(run):
+    """Wall and CPU time [s] of the coupled part (Allrun's RUN/log.run_time), or None."""
+    try:
+        with open(os.path.join(run, "log.run_time")) as f:
+            wall, cpu = map(float, f.read().split())
+        return wall, cpu
+    except (OSError, ValueError):
+        return None
+
+
+def observables(run, r):
+    """The numbers of one run for check.json."""
+    dt_cfd, dem_dt, t_c = run_steps(run)
+    out = {"run": run, "u_in": r["u"], "dp_bed": r["mean"], "dp_std": r["std"],
+           "weight_per_area": WEIGHT_PER_AREA,
+           "weight_error": abs(r["mean"] - WEIGHT_PER_AREA) / WEIGHT_PER_AREA,
+           "weight_error_signed": r["mean"] / WEIGHT_PER_AREA - 1,
+           "balance": r["balance"], "momentum_residual": abs(r["mean"] / r["balance"] - 1),
+           "momentum_residual_signed": r["mean"] / r["balance"] - 1,
+           "distributor": r["dist"], "momentum_change": r["inertia"], "bed_top": r["y_top"],
+           "eps_height": r["eps_bed"], "vy_mean": r["vy"], "window": [r["t0"], r["t_end"]],
+           "dt_cfd": dt_cfd, "dem_dt": dem_dt, "contact_time": t_c,
+           "steps_per_contact": t_c / dem_dt if t_c and dem_dt else None}
+    cost = run_cost(run)
+    if cost:
+        out["cost_wall"], out["cost_cpu"] = cost
+    return out
+
+
+def write_json(obj):
+    with open("check.json", "w") as f:
+        json.dump(obj, f, indent=1)
+
+
 def run_velocity(run):
     with open(os.path.join(run, "0/U")) as f:
         for line in f:
@@ -121,6 +178,7 @@ def main():
     res = []
     for run in args[2:]:
         r = analyse_run(run)
+        r["run"] = run
         r["u"] = run_velocity(run)
         r["ergun"] = ergun_dp(r["u"], r["eps_bed"], r["y_top"] - Y_DIST)
         r["dev"] = report(run, r)
@@ -134,6 +192,12 @@ def main():
               f"{'PASS' if ok_w else 'FAIL'}")
         print(f"check: dp_bed / (momentum balance) - 1 = {dev_balance*100:+.2f} % (tolerance "
               f"{TOL*100:.0f} %): {'PASS' if ok_b else 'FAIL'}")
+        out = observables(args[2], r)
+        out["failures"] = (([] if ok_w else [f"dp_bed / (W/A) - 1 = {r['dev']*100:+.2f} % beyond "
+                                                f"{TOL*100:.0f} %"])
+                           + ([] if ok_b else [f"dp_bed / (momentum balance) - 1 = "
+                                               f"{dev_balance*100:+.2f} % beyond {TOL*100:.0f} %"]))
+        write_json(out)
         return 0 if ok_w and ok_b else 1
     res.sort(key=lambda r: r["u"])
     with open("sweep.dat", "w") as f:
@@ -143,15 +207,22 @@ def main():
             f.write(f"{r['u']:.6g} {r['mean']:.6g} {r['std']:.4g} {r['mean']/WEIGHT_PER_AREA:.5f} "
                     f"{r['dist']:.4g} {r['inertia']:.4g} {r['balance']:.6g} {r['y_top']:.6g} "
                     f"{r['eps_bed']:.4f} {r['ergun']:.6g}\n")
+    summary = {"weight_per_area": WEIGHT_PER_AREA, "wen_yu_umf": wen_yu,
+               "runs": [observables(r["run"], r) for r in res], "failures": []}
+    write_json(summary)
     below = [r for r in res if r["u"] < wen_yu]
     if not below:
         print("analyse.py: no run below Wen-Yu's U_mf: no fixed-bed line")
+        summary["failures"].append("no run below Wen-Yu's U_mf: no fixed-bed line")
+        write_json(summary)
         return 1
     k = sum(r["u"] * r["mean"] for r in below) / sum(r["u"] ** 2 for r in below)
     umf_line = WEIGHT_PER_AREA / k
     above = [r for r in res if r["u"] > 1.5 * umf_line]
     if not above:
         print("analyse.py: no run above 1.5 U_mf")
+        summary["failures"].append("no run above 1.5 U_mf")
+        write_json(summary)
         return 1
     failed = False
     for r in above:
@@ -159,12 +230,18 @@ def main():
         steady = abs(r["dist"]) + abs(r["inertia"]) <= 0.01 * WEIGHT_PER_AREA
         ok = abs(dev_balance) <= TOL and (abs(r["dev"]) <= TOL or not steady)
         failed |= not ok
+        if not ok:
+            summary["failures"].append(f"U = {r['u']*1e3:.3f} mm/s: dp_bed / balance - 1 = "
+                                       f"{dev_balance*100:+.2f} %, dp_bed / (W/A) - 1 = "
+                                       f"{r['dev']*100:+.2f} %")
         print(f"check U = {r['u']*1e3:.3f} mm/s: dp_bed / (momentum balance) - 1 = "
               f"{dev_balance*100:+.2f} %, dp_bed / (W/A) - 1 = {r['dev']*100:+.2f} % "
               f"({'steady bed off the distributor: must be' if steady else 'NOT steady or partly on the distributor: not required to be'}"
               f" within {TOL*100:.0f} %): {'PASS' if ok else 'FAIL'}")
     plateau = sum(r["mean"] for r in above) / len(above)
     umf = plateau / k
+    summary["umf_measured"] = plateau / k
+    write_json(summary)
     print(f"fixed-bed line dp = {k:.1f} Pa/(m/s) U (fit through 0 of U < U_mf(Wen-Yu)), plateau "
           f"{plateau:.4f} Pa: measured U_mf = {umf*1e3:.4f} mm/s, Wen-Yu {wen_yu*1e3:.4f} mm/s "
           f"(ratio {umf/wen_yu:.3f})")
