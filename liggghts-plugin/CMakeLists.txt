@@ -19,7 +19,7 @@ target_include_directories(pcdd_liggghts
 target_link_libraries(pcdd_liggghts PUBLIC LIGGGHTS::LIGGGHTS PRIVATE pcdd::core pcdd::coupling pcdd_warnings)
 
 add_executable(pcdd-liggghts app/pcdd_liggghts_main.cpp)
-target_link_libraries(pcdd-liggghts PRIVATE pcdd_liggghts LIGGGHTS::LIGGGHTS pcdd_warnings)
+target_link_libraries(pcdd-liggghts PRIVATE pcdd_liggghts pcdd::coupling LIGGGHTS::LIGGGHTS pcdd_warnings)
 
 # uniform_gas_peer: a mesh-free CFD participant (uniform gas) for single-particle studies.
 add_subdirectory(peers)

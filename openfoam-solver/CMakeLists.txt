@@ -3,7 +3,7 @@
 
 # Particle sources that need no OpenFOAM headers (the coupling layer implements the same
 # interface, include/pcdd/foam/particle_source.hpp).
-add_library(pcdd_foam_particles src/file_particle_source.cpp)
+add_library(pcdd_foam_particles src/particle_source.cpp src/file_particle_source.cpp)
 add_library(pcdd::foam_particles ALIAS pcdd_foam_particles)
 target_include_directories(pcdd_foam_particles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pcdd_foam_particles PUBLIC pcdd::core PRIVATE pcdd_warnings)
@@ -59,7 +59,7 @@ target_compile_options(pcdd_foam_coupling PRIVATE -O2)
 add_executable(pcddFoam pcddFoam/pcddFoam.C)
 target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam)
 target_link_libraries(pcddFoam PRIVATE
-  pcdd::foam_coupling pcdd::foam_socket pcdd::foam_inprocess
+  pcdd::foam_coupling pcdd::foam_socket pcdd::foam_inprocess pcdd::coupling
   OpenFOAM::phaseIncompressibleTurbulence pcdd_warnings)
 if(PCDD_FOAM_HAVE_LIGGGHTS)
   target_link_libraries(pcddFoam PRIVATE pcdd_foam_liggghts)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/coupling/coupling_scheme.hpp"
 #include "pcdd/coupling/wire.hpp"
 
 namespace pcdd::coupling {
@@ -96,6 +97,7 @@ std::vector<std::uint8_t> encode_settings(const CouplingSettings& s) {
   w.str(s.drag_law);
   w.str(s.porosity_source);
   w.f64(s.start_time);  // protocol version 2
+  w.str(s.coupling_scheme);  // protocol version 3
   return w.take();
 }
 
@@ -113,6 +115,7 @@ CouplingSettings decode_settings(const std::vector<std::uint8_t>& payload) {
   s.drag_law = r.str();
   s.porosity_source = r.str();
   s.start_time = r.f64();
+  s.coupling_scheme = r.str();
   r.expect_end();
   return s;
 }
@@ -133,6 +136,9 @@ CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSett
   a.cfd_time_step = agree_step("cfd_time_step", mine.cfd_time_step, theirs.cfd_time_step);
   a.drag_law = agree_text("drag_law", mine.drag_law, theirs.drag_law);
   a.porosity_source = agree_text("porosity_source", mine.porosity_source, theirs.porosity_source);
+  a.coupling_scheme = agree_text("coupling_scheme", mine.coupling_scheme, theirs.coupling_scheme);
+  if (a.coupling_scheme.empty()) a.coupling_scheme = to_string(CouplingScheme::sequential);
+  parse_coupling_scheme(a.coupling_scheme);  // throws CouplingError naming the valid ones
   if (a.dem_time_step <= 0.0) throw CouplingError("coupling settings: dem_time_step set by neither side");
   if (a.cfd_time_step <= 0.0) throw CouplingError("coupling settings: cfd_time_step set by neither side");
   if (a.drag_law.empty()) throw CouplingError("coupling settings: drag_law set by neither side");

@@ -5,9 +5,12 @@
 
 #include "input.h"
 #include "lammps.h"
+#include "pcdd/coupling/yield_when_idle.hpp"
 #include "pcdd_liggghts/register_styles.hpp"
 
 int main(int argc, char** argv) {
+  // Ranks waiting for the CFD side (or for rank 0, which talks to it) yield their core.
+  pcdd::coupling::default_mpi_yield_when_idle();
   MPI_Init(&argc, &argv);
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   pcdd::liggghts::register_styles(lmp);

@@ -20,6 +20,8 @@ coupling::CouplingSettings UniformGas::settings() const {
   s.cfd_time_step = o_.dt_cfd;
   s.drag_law = o_.drag_law;
   s.porosity_source = o_.porosity_source;
+  // coupling_scheme left open (learned): a uniform gas that does not change in time gives the
+  // DEM the same data whether it is sent before or after a gas step, so both schemes are this.
   return s;
 }
 

@@ -150,6 +150,11 @@ FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
       if (porosity_source_ != "cell" && porosity_source_ != "kernel")
         kw.fail("keyword 'porosity_source' must be 'cell' or 'kernel', got '" +
                 porosity_source_ + "'");
+    } else if (key == "coupling_scheme") {
+      coupling_scheme_ = kw.word("coupling_scheme");
+      if (coupling_scheme_ != "sequential" && coupling_scheme_ != "concurrent")
+        kw.fail("keyword 'coupling_scheme' must be 'sequential' or 'concurrent', got '" +
+                coupling_scheme_ + "'");
     } else if (key == "check") {
       const std::string mode = kw.word("check");
       if (mode == "warn") check_mode_ = CheckMode::warn;
@@ -175,7 +180,8 @@ FixCouplingPcdd::FixCouplingPcdd(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
     } else {
       kw.fail("unknown keyword '" + key +
               "' (expected transport, endpoint, connect_timeout, read_timeout, porosity, "
-              "drag_law, porosity_source, check, impact_velocity, progress, progress_wall)");
+              "drag_law, porosity_source, coupling_scheme, check, impact_velocity, progress, "
+              "progress_wall)");
     }
   }
   if (!have_transport)
@@ -317,6 +323,9 @@ void FixCouplingPcdd::handshake() {
   mine.start_time = static_cast<double>(update->ntimestep) * update->dt;
   mine.drag_law = drag_law_;
   mine.porosity_source = porosity_source_;
+  // The scheme changes only when the CFD side sends its gas data (coupling_scheme.hpp): this
+  // side exchanges the same messages in the same order for both, it only checks the agreement.
+  mine.coupling_scheme = coupling_scheme_;
   coupling::CouplingSettings agreed;
   int n = 0;
   const std::string why = collective([&] {
@@ -331,9 +340,9 @@ void FixCouplingPcdd::handshake() {
   if (comm->me == 0 && screen)
     fprintf(screen,
             "fix coupling/pcdd: coupled with %s: drag law %s, porosity source %s, "
-            "CFD step %g s = %d DEM steps\n",
+            "coupling scheme %s, CFD step %g s = %d DEM steps\n",
             peer_name_.c_str(), agreed.drag_law.c_str(), agreed.porosity_source.c_str(),
-            agreed.cfd_time_step, n);
+            agreed.coupling_scheme.c_str(), agreed.cfd_time_step, n);
   use_kernel_porosity_ = agreed.porosity_source == "kernel";
   if (use_kernel_porosity_ && porosity_fix_id_.empty())
     fail("the peer uses porosity_source kernel, which needs keyword 'porosity' (the ID of a "

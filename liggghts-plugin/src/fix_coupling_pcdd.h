@@ -121,6 +121,7 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   std::string porosity_fix_id_;
   std::string drag_law_;         // "" = learn from the peer
   std::string porosity_source_;  // "" = learn from the peer
+  std::string coupling_scheme_;  // "" = learn from the peer (pcdd/coupling/coupling_scheme.hpp)
   enum class CheckMode { warn, error, off };
   CheckMode check_mode_ = CheckMode::warn;
   double impact_velocity_ = 0.0;  // [m/s] (hertz); 0 = characteristicVelocity, else 1 m/s

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/coupling/mpi_idle_wait.hpp"
 #include "pcdd/coupling/participant.hpp"
 
 namespace pcdd::liggghts {
@@ -69,6 +70,9 @@ SocketCfd::SocketCfd(MPI_Comm world, std::string endpoint, coupling::SocketOptio
 SocketCfd::~SocketCfd() = default;
 
 void SocketCfd::agree(bool ok, const std::string& why) const {
+  // The other ranks have waited here while rank 0 talked to the CFD side: they sleep rather
+  // than spin in the broadcast (mpi_idle_wait.hpp).
+  coupling::wait_for_root_idle(world_);
   int flag = ok ? 1 : 0;
   MPI_Bcast(&flag, 1, MPI_INT, 0, world_);
   if (flag) return;

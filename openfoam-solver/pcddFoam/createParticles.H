@@ -88,6 +88,41 @@ bool inProcessSource = false;
     }
 }
 
+// How the gas and the coupled DEM share a coupling interval (pcdd/coupling/coupling_scheme.hpp):
+//   sequential (default): the gas solves step k, then the DEM integrates interval k on it;
+//   concurrent: the gas sends its fields of t_k at the particles of t_k first, then solves
+//   step k while the DEM integrates interval k on them (one interval behind the gas).
+// The DEM side learns it at the handshake. Only a DEM in another program (type socket) can
+// run at the same time as the gas: the in-process DEM runs in the solver's own thread.
+bool concurrentScheme = false;
+{
+    const word scheme =
+        pcddProperties.lookupOrDefault<word>("couplingScheme", "sequential");
+    if (scheme == "concurrent")
+    {
+        concurrentScheme = true;
+    }
+    else if (scheme != "sequential")
+    {
+        FatalIOErrorInFunction(pcddProperties)
+            << "entry 'couplingScheme' in " << pcddProperties.name() << " is '" << scheme
+            << "'; valid: sequential concurrent" << exit(FatalIOError);
+    }
+    if (concurrentScheme && !socketSource)
+    {
+        FatalIOErrorInFunction(pcddProperties)
+            << "entry 'couplingScheme' in " << pcddProperties.name() << " is 'concurrent',"
+            << " which needs particleSource type socket (the DEM as another program, running"
+            << " while the gas solves); "
+            << (inProcessSource
+                ? "with type inProcess the DEM runs in the gas solver's own thread and cannot"
+                  " overlap with it: use couplingScheme sequential"
+                : "a particle source that is not a coupled DEM has no coupling scheme")
+            << exit(FatalIOError);
+    }
+    Info<< "pcddFoam: coupling scheme " << scheme << endl;
+}
+
 pcddFoam::particleMeshCoupling coupling(mesh, pcddProperties);
 pcddFoam::dragModel drag(pcddProperties);
 
@@ -132,6 +167,16 @@ if (particleSource)
     }
     Info<< endl;
 }
+
+// ∇p at the cells as the gas momentum equation sees it: with seriesResistance, the Gauss
+// gradient of the face pressures (hydrostatic next to walls too). Sent to the particles at the
+// end of a step (sequential scheme) or at the start of the next (concurrent: the same fields).
+const auto gasPressureGradient = [&]()
+{
+    return seriesResistance
+      ? volVectorField(rhoGas*fvc::surfaceIntegrate(mesh.Sf()*pFace))
+      : volVectorField(rhoGas*fvc::grad(p));
+};
 
 // The particles at the start: porosity before the first step. Called here for sources the
 // solver asks; the in-process DEM gives its first particles only with its first coupling

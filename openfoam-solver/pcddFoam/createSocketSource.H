@@ -55,6 +55,7 @@
     s.start_time = runTime.value();
     s.drag_law = drag.name();
     s.porosity_source = drag.kernelPorosity() ? "kernel" : "cell";
+    s.coupling_scheme = concurrentScheme ? "concurrent" : "sequential";
 
     // Only the master talks to the peer; the others get its data (replicated particles).
     pcdd::foam::Replication replication;
@@ -63,6 +64,10 @@
     {
         replication.broadcast = [](std::vector<double>& v)
         {
+            // The other ranks have waited here while the master talked to the DEM side (a
+            // gas step or a DEM interval): they sleep rather than spin (mpi_idle_wait.hpp).
+            // OpenFOAM's world communicator is MPI_COMM_WORLD.
+            pcdd::coupling::wait_for_root_idle(MPI_COMM_WORLD);
             List<scalar> l(label(v.size()));
             forAll(l, i)
             {

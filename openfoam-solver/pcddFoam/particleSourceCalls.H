@@ -52,6 +52,44 @@ inline void sourceReceive
     }
 }
 
+// The concurrent coupling scheme's two halves of sourceReceive (particle_source.hpp).
+inline void sourceSendGas
+(
+    ::pcdd::foam::ParticleSource& source,
+    const ::pcdd::foam::GasAtParticles& gas,
+    const Time& runTime
+)
+{
+    try
+    {
+        source.send_gas(gas);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "particle source (" << source.describe().c_str() << ") at time "
+            << runTime.timeName() << ": " << e.what() << exit(FatalError);
+    }
+}
+
+inline void sourceAwaitImpulses
+(
+    ::pcdd::foam::ParticleSource& source,
+    const Time& runTime
+)
+{
+    try
+    {
+        source.await_impulses();
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "particle source (" << source.describe().c_str() << ") at time "
+            << runTime.timeName() << ": " << e.what() << exit(FatalError);
+    }
+}
+
 inline void sourceFinish(::pcdd::foam::ParticleSource& source)
 {
     try

@@ -38,9 +38,15 @@ Description
 #include "pcdd/foam/fp_traps.hpp"
 #include "pcdd/foam/resumed_record.hpp"
 #include "pcdd/errors.hpp"
+#include "pcdd/coupling/yield_when_idle.hpp"
+#include "pcdd/coupling/mpi_idle_wait.hpp"
 
 int main(int argc, char *argv[])
 {
+    // Before MPI_Init (argList with -parallel, or createInProcessSource.H): ranks that wait
+    // for the coupled DEM (or for the master, which talks to it) yield their core.
+    pcdd::coupling::default_mpi_yield_when_idle();
+
     argList::addNote
     (
         "Volume-averaged incompressible gas with PCDD particle drag"

@@ -1,19 +1,14 @@
 // After the step's PIMPLE loop: drag on each particle with the final gas velocity, the cell
 // deposit of it, the conservation record, and the gas state for the source. The rest of the
-// step, once the particles' impulses are known, is exchangeParticles.H.
+// step, once the particles' impulses are known, is exchangeParticles.H. With the concurrent
+// coupling scheme the gas state went to the DEM at the start of the step (sendGasConcurrent.H);
+// here only the impulses are awaited.
 if (particleSource)
 {
     const pcdd::foam::ParticleSet& set =
         pcddFoam::sourceParticles(*particleSource, runTime);
     const label n = coupling.nParticles();
-    // ∇p as the gas momentum equation sees it: with seriesResistance, the Gauss
-    // gradient of the face pressures (hydrostatic next to walls too).
-    const volVectorField gradP
-    (
-        seriesResistance
-      ? volVectorField(rhoGas*fvc::surfaceIntegrate(mesh.Sf()*pFace))
-      : volVectorField(rhoGas*fvc::grad(p))
-    );
+    const volVectorField gradP(gasPressureGradient());
     // u and ∇p at the particles (one reduction for both).
     static List<vector> Ui, gradPi;  // kept across steps (see updateParticles.H)
     coupling.average(U, Ui, gradP, gradPi);
@@ -74,5 +69,14 @@ if (particleSource)
             << porosityStats.solidVolumeCells << ' '
             << porosityStats.clampedCells << endl;
     }
-    pcddFoam::sourceReceive(*particleSource, gasAtParticles, runTime);
+    if (concurrentScheme)
+    {
+        // The DEM has had this step's gas data since its start (sendGasConcurrent.H) and
+        // integrated the interval meanwhile: its impulses of the step.
+        pcddFoam::sourceAwaitImpulses(*particleSource, runTime);
+    }
+    else
+    {
+        pcddFoam::sourceReceive(*particleSource, gasAtParticles, runTime);
+    }
 }

@@ -88,4 +88,9 @@ if (particleSource)
     kdUp += dragDeficitApplied/(rhoV*runTime.deltaTValue());
     Kd.correctBoundaryConditions();
     KdUp.correctBoundaryConditions();
+
+    if (concurrentScheme)
+    {
+        #include "sendGasConcurrent.H"
+    }
 }

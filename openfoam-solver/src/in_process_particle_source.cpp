@@ -64,6 +64,9 @@ coupling::CouplingSettings InProcessParticleSource::handshake(
   mine.start_time = settings_.start_time;
   mine.drag_law = settings_.drag_law;
   mine.porosity_source = settings_.porosity_source;
+  // The DEM runs in the gas solver's thread: the two cannot overlap, so this side takes turns
+  // (a DEM asking for coupling_scheme concurrent gets a mismatch naming it).
+  mine.coupling_scheme = "sequential";
   // The same settings on every rank: a mismatch throws on every rank.
   const coupling::CouplingSettings agreed = coupling::agree_settings(mine, dem);
   steps_per_coupling_ =

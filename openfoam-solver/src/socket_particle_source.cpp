@@ -66,6 +66,7 @@ void SocketParticleSource::connect_and_handshake() {
   mine.start_time = settings_.start_time;
   mine.drag_law = settings_.drag_law;
   mine.porosity_source = settings_.porosity_source;
+  mine.coupling_scheme = settings_.coupling_scheme;
   coupling::SocketOptions options;
   options.connect_timeout = settings_.connect_timeout;
   options.read_timeout = settings_.read_timeout;
@@ -78,9 +79,9 @@ void SocketParticleSource::connect_and_handshake() {
   dem_dt_ = agreed.dem_time_step;
   steps_per_coupling_ = peer_->dem_steps_per_coupling();
   std::printf("pcddFoam: coupled with the DEM side: DEM step %g s, %d DEM steps per gas step, "
-              "drag law %s, porosity %s\n",
+              "drag law %s, porosity %s, coupling scheme %s\n",
               dem_dt_, steps_per_coupling_, agreed.drag_law.c_str(),
-              agreed.porosity_source.c_str());
+              agreed.porosity_source.c_str(), agreed.coupling_scheme.c_str());
   std::fflush(stdout);
 }
 
@@ -150,24 +151,38 @@ const ParticleSet& SocketParticleSource::particles(double, double dt) {
 }
 
 void SocketParticleSource::receive(const GasAtParticles& gas) {
+  send_gas(gas);
+  await_impulses();
+}
+
+void SocketParticleSource::send_gas(const GasAtParticles& gas) {
+  if (!replication_.master) return;
+  const std::size_t n = set_.size();
+  try {
+    if (gas.beta.size() != n || gas.gas_velocity.size() != n || gas.grad_p.size() != n)
+      throw coupling::CouplingError("gas data for " + std::to_string(gas.beta.size()) +
+                                    " particles, the state has " + std::to_string(n));
+    coupling::FluidAtParticles& f = fluid_;
+    f.id.assign(ids_.begin(), ids_.end());
+    f.beta = gas.beta;
+    f.gas_velocity.resize(3 * n);
+    f.pressure_gradient.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        f.gas_velocity[3 * i + k] = gas.gas_velocity[i][k];
+        f.pressure_gradient[3 * i + k] = gas.grad_p[i][k];
+      }
+    peer_->send(f);
+  } catch (const coupling::CouplingError& e) {
+    fail(e.what());
+  }
+}
+
+void SocketParticleSource::await_impulses() {
   const std::size_t n = set_.size();
   std::vector<double>& packed = packed_impulse_;
   if (replication_.master) {
     try {
-      if (gas.beta.size() != n || gas.gas_velocity.size() != n || gas.grad_p.size() != n)
-        throw coupling::CouplingError("gas data for " + std::to_string(gas.beta.size()) +
-                                      " particles, the state has " + std::to_string(n));
-      coupling::FluidAtParticles& f = fluid_;
-      f.id.assign(ids_.begin(), ids_.end());
-      f.beta = gas.beta;
-      f.gas_velocity.resize(3 * n);
-      f.pressure_gradient.resize(3 * n);
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k) {
-          f.gas_velocity[3 * i + k] = gas.gas_velocity[i][k];
-          f.pressure_gradient[3 * i + k] = gas.grad_p[i][k];
-        }
-      peer_->send(f);
       coupling::ExchangedMomentum& m = momentum_;
       peer_->receive(m);
       const std::unordered_map<std::int64_t, std::size_t>& index = index_;  // of receive_state()

@@ -159,3 +159,25 @@ TEST(CouplingSettings, NonFiniteStartTimeIsAnError) {
   c.start_time = INFINITY;
   EXPECT_THROW(agree_settings(d, c), CouplingError);
 }
+
+// The coupling scheme: the CFD side's case holds it, the DEM side learns it; both open is the
+// sequential scheme; a DEM side that asks for another one than the gas uses is a mismatch.
+TEST(CouplingSettings, CouplingSchemeIsLearnedDefaultsToSequentialAndMustAgree) {
+  EXPECT_EQ(agree_settings(dem(), cfd()).coupling_scheme, "sequential");
+  CouplingSettings c = cfd();
+  c.coupling_scheme = "concurrent";
+  EXPECT_EQ(agree_settings(dem(), c).coupling_scheme, "concurrent");
+  EXPECT_EQ(agree_settings(c, dem()).coupling_scheme, "concurrent");
+  EXPECT_EQ(decode_settings(encode_settings(c)).coupling_scheme, "concurrent");
+  CouplingSettings d = dem();
+  d.coupling_scheme = "sequential";
+  EXPECT_EQ(mismatch_field(d, c), "coupling_scheme");
+  d.coupling_scheme = "staggered";
+  try {
+    agree_settings(d, cfd());
+    FAIL() << "unknown scheme accepted";
+  } catch (const CouplingError& e) {
+    EXPECT_NE(std::string(e.what()).find("'staggered' is not one of: sequential concurrent"),
+              std::string::npos);
+  }
+}

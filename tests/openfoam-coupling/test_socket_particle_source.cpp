@@ -4,6 +4,7 @@
 // a changed gas step is an error, and the DEM learns the CFD settings at the handshake.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <future>
 #include <string>
@@ -111,6 +112,51 @@ TEST(SocketParticleSource, IdsRoundTripAndImpulsesAreMatchedById) {
   EXPECT_EQ(I[1], (pcdd::foam::Vec3{0, 0, 0}));              // id 3: not in the reply
   EXPECT_EQ(I[2], (pcdd::foam::Vec3{1e-12, 2e-12, 3e-12}));  // id 11
   EXPECT_EQ(source.dem_steps_per_coupling(), 4);
+}
+
+// The concurrent scheme: send_gas() delivers the gas data to the DEM before the gas solves
+// (here the "solve" waits until the DEM has them: with the sequential order this would
+// deadlock), await_impulses() then gets that step's impulses; two steps, the scheme learned by
+// the DEM at the handshake.
+TEST(SocketParticleSource, ConcurrentSchemeDeliversTheGasDataBeforeTheSolve) {
+  const std::string ep = socket_path("concurrent");
+  SocketSourceSettings st = settings(ep);
+  st.coupling_scheme = "concurrent";
+  SocketParticleSource source(st);
+  ASSERT_TRUE(source.supports_concurrent());
+  std::promise<void> dem_has_gas[2];
+  auto peer = std::async(std::launch::async, [&] {
+    auto p = dem(ep);
+    EXPECT_EQ(p->settings().coupling_scheme, "concurrent");
+    std::vector<double> beta;
+    for (int step = 0; step < 2; ++step) {
+      p->send(three_particles());
+      const FluidAtParticles f = p->receive_fluid_at_particles();
+      beta.push_back(f.beta[1]);
+      dem_has_gas[step].set_value();  // the DEM integrates its interval now
+      ExchangedMomentum m;
+      m.id = {3};
+      m.impulse = {0, 0, 1e-12 * (step + 1)};
+      p->send(m);
+    }
+    p->finalize();
+    return beta;
+  });
+  for (int step = 0; step < 2; ++step) {
+    const auto& set = source.particles(1e-4 * (step + 1), 1e-4);
+    pcdd::foam::GasAtParticles g = gas_for(set);
+    g.beta[1] = 1.0 + step;
+    source.send_gas(g);
+    ASSERT_EQ(dem_has_gas[step].get_future().wait_for(std::chrono::seconds(10)),
+              std::future_status::ready)
+        << "the DEM did not get the gas data before the gas step was solved";
+    source.await_impulses();
+    EXPECT_EQ((*source.impulse_received())[1][2], 1e-12 * (step + 1));
+    EXPECT_EQ((*source.impulse_received())[0][2], 0.0);
+  }
+  source.finish();
+  EXPECT_EQ(peer.get(), (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(source.coupling_steps(), 2);
 }
 
 TEST(SocketParticleSource, UnknownIdInTheReplyIsAnError) {

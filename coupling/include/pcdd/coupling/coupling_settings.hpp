@@ -21,6 +21,9 @@ struct CouplingSettings {
   std::vector<std::string> particle_fields = default_particle_fields();
   std::string drag_law;               // a pcdd::make_drag_law name; "" = learn
   std::string porosity_source;        // "kernel" or "cell"; "" = learn
+  // How the two sides take their turns in a coupling interval (coupling_scheme.hpp):
+  // "sequential" or "concurrent"; "" = learn (both open: sequential).
+  std::string coupling_scheme;
   // [s] simulated time of this side at its first coupling step: DEM step number × Δt_DEM, the
   // gas solver's time. A resumed run whose two sides start from different times would couple
   // states that do not belong together, so both set must agree to within half a DEM step

@@ -9,8 +9,9 @@
 namespace pcdd::coupling {
 
 constexpr std::uint32_t kFrameMagic = 0x44444350u;  // "PCDD" read as little-endian bytes
-// 2: the hello message ends with the sender's start time (CouplingSettings::start_time).
-constexpr std::uint16_t kProtocolVersion = 2;
+// 2: the hello message ends with the sender's start time (CouplingSettings::start_time);
+// 3: then its coupling scheme (CouplingSettings::coupling_scheme).
+constexpr std::uint16_t kProtocolVersion = 3;
 constexpr std::size_t kFrameHeaderSize = 16;
 // Largest payload accepted: a guard against allocating from a corrupted length field.
 constexpr std::uint64_t kMaxPayloadBytes = std::uint64_t(1) << 32;

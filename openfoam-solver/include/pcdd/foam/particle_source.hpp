@@ -49,6 +49,15 @@ class ParticleSource {
   virtual const ParticleSet& particles(double time, double dt) = 0;
   // The gas solution at the particles after the step (the coupling sends it to the DEM).
   virtual void receive(const GasAtParticles& gas) = 0;
+  // The concurrent coupling scheme (pcdd/coupling/coupling_scheme.hpp) splits receive() in
+  // two: send_gas() before the gas solve, with the gas at the particles at the START of the
+  // step (beta, gas_velocity, grad_p), so that the DEM integrates the interval while the gas
+  // solves it; await_impulses() after the solve, which waits for the DEM's impulses of the
+  // step (impulse_received()). Only a source whose DEM runs in another program can overlap
+  // with the gas; the others say no here and throw std::logic_error from both calls.
+  virtual bool supports_concurrent() const { return false; }
+  virtual void send_gas(const GasAtParticles& gas);
+  virtual void await_impulses();
   // The drag impulse each particle of the last particles() set actually received over the
   // step just ended [N s] (same order), or nullptr when the source does not move its
   // particles (a fixed bed). The gas solver returns the difference to what its implicit drag

@@ -6,6 +6,9 @@
 //   receive()    sends β, u, ∇p at each particle (FluidAtParticles, same ids and order), then
 //                waits for the DEM's n steps and receives the drag impulse each particle got
 //                (ExchangedMomentum, matched by id), available from impulse_received();
+//                = send_gas() + await_impulses(), which the concurrent coupling scheme calls
+//                apart: send_gas() before the gas solve, await_impulses() after it, so that
+//                the DEM's n steps run while the gas solves (the messages are the same);
 //   finish()     orderly goodbye after the last step.
 // Plain C++ (no OpenFOAM types). Parallel: only the master process talks to the peer; the
 // particle set and the impulses are broadcast through Replication::broadcast, so every process
@@ -43,6 +46,9 @@ struct SocketSourceSettings {
   // handshake (CouplingSettings::start_time); NaN = not checked.
   // (Last, so that brace initialisers of the fields above still fit.)
   double start_time = std::numeric_limits<double>::quiet_NaN();
+  // "sequential" or "concurrent" (pcddProperties couplingScheme), told to the DEM side at the
+  // handshake.
+  std::string coupling_scheme = "sequential";
 };
 
 // How the master process shares data with the others (default: one process).
@@ -61,6 +67,9 @@ class SocketParticleSource final : public ParticleSource {
   std::string describe() const override;
   const ParticleSet& particles(double time, double dt) override;
   void receive(const GasAtParticles& gas) override;
+  bool supports_concurrent() const override { return true; }
+  void send_gas(const GasAtParticles& gas) override;
+  void await_impulses() override;
   const std::vector<Vec3>* impulse_received() const override { return &impulse_; }
   void finish() override;
 
