@@ -1,10 +1,13 @@
 # Coupled runs of pcddFoam (particleSource type socket) with pcdd-liggghts (fix coupling/pcdd)
 # on tutorials/settlingSphere: the short settling run with its checks (Schiller-Naumann terminal
-# velocity, RK4 history, momentum conservation), peer faults, handshake mismatches, bad input.
+# velocity, RK4 history, momentum conservation, the first interval's impulse in closed form), for
+# both coupling schemes (sequential, concurrent; serial and the gas on 2 ranks), peer faults,
+# handshake mismatches (coupling_scheme among them), bad input.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(_modes settling settling-mpi dem-killed dem-stopped foam-killed mismatch-step-ratio mismatch-drag-law
+set(_modes settling settling-mpi settling-concurrent settling-mpi-concurrent dem-killed dem-stopped
+    foam-killed mismatch-step-ratio mismatch-drag-law mismatch-coupling-scheme
     run-length-mismatch
-    bad-endpoint missing-endpoint bad-timeout adjust-time-step)
+    bad-endpoint missing-endpoint bad-timeout adjust-time-step bad-coupling-scheme)
 foreach(mode IN LISTS _modes)
   add_test(NAME openfoam_coupling.${mode}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/foam_coupling_check.py ${mode}
@@ -17,7 +20,7 @@ foreach(mode IN LISTS _modes)
     LABELS openfoam-coupling TIMEOUT 150)
 endforeach()
 # Shared-memory transport without cross-memory attach (often not permitted in containers).
-set_tests_properties(openfoam_coupling.settling-mpi PROPERTIES PROCESSORS 2 ENVIRONMENT
+set_tests_properties(openfoam_coupling.settling-mpi openfoam_coupling.settling-mpi-concurrent PROPERTIES PROCESSORS 2 ENVIRONMENT
   "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH};OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 # Unit test of the socket particle source against a scripted DEM participant (no OpenFOAM).

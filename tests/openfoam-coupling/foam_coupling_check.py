@@ -4,12 +4,14 @@
 faults of such a run.
 
 usage: foam_coupling_check.py MODE TUTORIAL WORKDIR PCDDFOAM PCDD_LIGGGHTS SETTLING_REFERENCE
-MODE: settling | settling-mpi | dem-killed | dem-stopped | foam-killed | mismatch-step-ratio |
-      mismatch-drag-law | run-length-mismatch |
-      bad-endpoint | bad-timeout | adjust-time-step | missing-endpoint
+MODE: settling | settling-mpi | settling-concurrent | settling-mpi-concurrent | dem-killed |
+      dem-stopped | foam-killed | mismatch-step-ratio | mismatch-drag-law |
+      mismatch-coupling-scheme | run-length-mismatch |
+      bad-endpoint | bad-timeout | adjust-time-step | missing-endpoint | bad-coupling-scheme
 
 Every process runs under a time-out (and is killed at exit), so nothing can hang the suite."""
 import atexit
+import math
 import os
 import re
 import shutil
@@ -117,10 +119,47 @@ def wait_coupled(case, timeout=30):
     fail("the coupled run did not get going")
 
 
-def settling():
+def use_scheme(case, scheme):
+    """couplingScheme SCHEME in the case's pcddProperties (the DEM side learns it)."""
+    with open(os.path.join(case, PROPS), "a") as f:
+        f.write(f"\ncouplingScheme  {scheme};\n")
+
+
+def first_interval_impulse(case, scheme):
+    """Which gas the DEM integrated its first interval on, from the closed form. The particle
+    starts at rest in a still gas (0/U = 0, 0/p = 0, so ∇p = 0 in the fields of t = 0). Over the
+    interval Δt the DEM's analytic drag integration gives, with u and ∇p held, the drag impulse
+    I = m g' (Δt − τ (1 − e^(−Δt/τ))), τ = m/β, β = 3 π μ d (Schiller–Naumann at Re = 0, the
+    slip of the start), g' = g − V_p ∇p_z/m. Concurrent: the gas of t = 0, ∇p = 0, g' = g, to
+    round-off. Sequential: the gas after step 1, hydrostatic (ρ ∇p = −ρ_g g): g' = g (1 − ρ_g/ρ_p)
+    up to the gas the resting particle sets in motion in that step (~1e-9 here)."""
+    d, rho_p, rho_g, nu, g, dt = 54e-6, 930.0, 1.28, 1.328125e-05, 9.81, 1e-4
+    m = rho_p * math.pi / 6 * d ** 3
+    tau = m / (3 * math.pi * rho_g * nu * d)
+    buoyancy = 1.0 if scheme == "concurrent" else 1.0 - rho_g / rho_p
+    expected = m * g * buoyancy * (dt - tau * -math.expm1(-dt / tau))
+    rows = [l.split() for l in text(case, "postProcessing/pcddFoam/momentumExchange.dat")
+            .splitlines() if l.strip() and not l.startswith("#")]
+    got = [float(x) for x in rows[0][4:7]]  # particleImpulse x y z of the first gas step
+    err = abs(got[2] / expected - 1)
+    limit = 1e-12 if scheme == "concurrent" else 1e-7
+    print(f"first interval ({scheme}): particle impulse {got[2]:.15e} N s, closed form "
+          f"{expected:.15e} N s (g' = g x {buoyancy:.6f}): relative difference {err:.1e} "
+          f"(limit {limit:.0e}); x, y: {got[0]:.1e}, {got[1]:.1e}")
+    if err > limit:
+        fail(f"the first interval's impulse is not the closed form of the {scheme} scheme")
+    if scheme == "concurrent" and (got[0] != 0.0 or got[1] != 0.0):
+        fail("the concurrent scheme's first interval must see the still gas of t = 0 (u = 0)")
+
+
+def settling(scheme=None):
     """The tutorial's short variant through its Allrun (its check.py: terminal velocity 1 %,
-    RK4 history 2 %, momentum to round-off with the pending last correction, hydrostatics)."""
-    case = fresh_case("settling")
+    RK4 history 2 %, momentum to round-off with the pending last correction, hydrostatics).
+    With scheme concurrent the same limits hold: the DEM lags the gas by one interval
+    (1e-4 s, 1/20 of the particle's relaxation time), and both sides must say so."""
+    case = fresh_case("settling" + ("_" + scheme if scheme else ""))
+    if scheme:
+        use_scheme(case, scheme)
     env = dict(os.environ, PCDD_FOAM_BIN=FOAM, PCDD_LIGGGHTS_BIN=LMP, PCDD_SETTLING_REFERENCE=REF,
                PCDD_RUN_TIMEOUT="100")
     t0 = time.time()
@@ -130,6 +169,12 @@ def settling():
     print(f"Allrun --short took {time.time() - t0:.1f} s")
     if r.returncode != 0:
         fail(f"Allrun --short exited with {r.returncode}")
+    first_interval_impulse(case, scheme or "sequential")
+    if scheme:
+        for log, line in (("log.pcddFoam", f"coupling scheme {scheme}"),
+                          ("log.liggghts.screen", f"coupling scheme {scheme}")):
+            if line not in text(case, log):
+                fail(f"{log} does not say '{line}'")
 
 
 def coupled_run(case, nsteps, nprocs=1):
@@ -162,17 +207,24 @@ def coupled_run(case, nsteps, nprocs=1):
     return v, [float(x) for x in last]
 
 
-def settling_mpi():
+def settling_mpi(scheme=None):
     """pcddFoam under mpirun -np 2 (the particle on the non-master rank; the master talks to
     the DEM and broadcasts): the same particle velocities and momentum totals as one process,
-    up to the order of parallel sums."""
+    up to the order of parallel sums (with the scheme given, both runs use it)."""
     nsteps = 2000
-    v1, m1 = coupled_run(fresh_case("settling_np1"), nsteps)
-    v2, m2 = coupled_run(fresh_case("settling_np2"), nsteps, nprocs=2)
-    if "nProcs : 2" not in text(os.path.join(WORK, "settling_np2"), "log.pcddFoam"):
+    tag = "_" + scheme if scheme else ""
+    cases = [fresh_case(f"settling_np{n}{tag}") for n in (1, 2)]
+    for case in cases:
+        if scheme:
+            use_scheme(case, scheme)
+    v1, m1 = coupled_run(cases[0], nsteps)
+    v2, m2 = coupled_run(cases[1], nsteps, nprocs=2)
+    if "nProcs : 2" not in text(cases[1], "log.pcddFoam"):
         fail("the -np 2 run did not run on 2 processes")
+    if scheme and any(f"coupling scheme {scheme}" not in text(c, "log.pcddFoam") for c in cases):
+        fail(f"a run does not say 'coupling scheme {scheme}'")
     # The particle's drag is deposited on processor 1's cells only (rank 0 has none).
-    case2 = os.path.join(WORK, "settling_np2")
+    case2 = cases[1]
     f0, f1 = (text(case2, os.path.join(f"processor{r}", "0.02", "Fdrag")) for r in (0, 1))
     if "internalField   uniform (0 0 0)" not in f0 or "nonuniform" not in f1:
         fail("the particle was expected on processor 1's cells (not the master's)")
@@ -244,10 +296,13 @@ def dem_stopped():
         fail("the error message does not name the read time-out")
 
 
-def mismatch(name, lmp_vars, expected):
-    """Handshake mismatch: both sides exit non-zero within 10 s, naming it."""
+def mismatch(name, lmp_vars, expected, dem_edit=None):
+    """Handshake mismatch: both sides exit non-zero within 10 s, naming it. dem_edit: (old,
+    new) text of the DEM input to replace."""
     case = fresh_case(name)
     block_mesh(case)
+    if dem_edit:
+        edit(os.path.join(case, "in.settling"), *dem_edit)
     foam, ep = start_foam(case, 0.01)
     t0 = time.time()
     lmp = start_lmp(case, ep, 1000, **lmp_vars)
@@ -322,6 +377,17 @@ elif MODE == "mismatch-step-ratio":
     mismatch("mismatch_step_ratio", dict(dem_dt=3e-5), "dem_time_step")
 elif MODE == "mismatch-drag-law":
     mismatch("mismatch_drag_law", dict(drag_law="WenYu"), "handshake mismatch in 'drag_law'")
+elif MODE == "mismatch-coupling-scheme":
+    # The gas runs the default (sequential), the DEM input asks for concurrent.
+    mismatch("mismatch_coupling_scheme", {}, "handshake mismatch in 'coupling_scheme'",
+             dem_edit=("porosity_source cell", "porosity_source cell coupling_scheme concurrent"))
+elif MODE == "settling-concurrent":
+    settling("concurrent")
+elif MODE == "settling-mpi-concurrent":
+    settling_mpi("concurrent")
+elif MODE == "bad-coupling-scheme":
+    bad_input("bad_coupling_scheme", PROPS, "dragModel", "couplingScheme staggered;\ndragModel",
+              "entry 'couplingScheme'")
 elif MODE == "run-length-mismatch":
     run_length_mismatch()
 elif MODE == "bad-endpoint":
