@@ -10,8 +10,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 #   inprocess_<porosity>_<contacts>: the same with LIGGGHTS inside pcddFoam (particleSource
 #   inProcess, the same DEM input with transport inprocess) for all three legs.
+#   concurrent_<porosity>_<contacts>: the socket transport with couplingScheme concurrent.
 foreach(variant socket_cell_elastic socket_kernel_elastic socket_cell_damped socket_kernel_damped
-                inprocess_kernel_damped inprocess_cell_elastic)
+                inprocess_kernel_damped inprocess_cell_elastic concurrent_kernel_damped)
   string(REPLACE "_" ";" _args ${variant})
   add_test(NAME restart.${variant}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py ${_args}

@@ -12,7 +12,9 @@ them). The independent reference is the
 uninterrupted run itself. See doc/restart.md.
 
 usage: restart_check.py TRANSPORT PORO_SOURCE CONTACTS CASE DEM_INPUT WORKDIR PCDDFOAM PCDD_LIGGGHTS
-TRANSPORT: socket | inprocess (all three legs use it; PCDD_LIGGGHTS is not run for inprocess)
+TRANSPORT: socket | inprocess (all three legs use it; PCDD_LIGGGHTS is not run for inprocess) |
+           concurrent (socket with couplingScheme concurrent: the DEM one interval behind the
+           gas; what carries the lag across t1 is the gas state of t1, in its time directory)
 PORO_SOURCE: kernel | cell (what the gas feeds PCDD: the DEM's kernel porosity or its own)
 CONTACTS: damped (restitution 0.9, the riser's) | elastic (no contact damping)
 
@@ -33,6 +35,9 @@ if len(sys.argv) != 9:
     sys.exit(2)
 TRANSPORT, PORO, CONTACTS = sys.argv[1:4]
 CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in sys.argv[4:9])
+SCHEME = "concurrent" if TRANSPORT == "concurrent" else "sequential"
+if TRANSPORT == "concurrent":
+    TRANSPORT = "socket"
 if (TRANSPORT not in ("socket", "inprocess") or PORO not in ("kernel", "cell")
         or CONTACTS not in ("damped", "elastic")):
     print(__doc__)
@@ -109,6 +114,7 @@ def prepare(name):
     if "PCDDCoeffs { porosity kernel; }" not in text:
         fail(f"{props} has no 'PCDDCoeffs {{ porosity kernel; }}' to set")
     text = text.replace("PCDDCoeffs { porosity kernel; }", "PCDDCoeffs { porosity %s; }" % PORO)
+    text += f"\ncouplingScheme  {SCHEME};\n"
     if TRANSPORT == "inprocess":
         # The same DEM input, its coupling fix switched to the in-process transport; pcddFoam
         # gets the DEM input and the leg's variables in particleSource (run_leg).
