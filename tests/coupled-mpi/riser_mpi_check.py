@@ -19,7 +19,8 @@ makes: the parallel DIC/PCG takes another path) shows how far two runs that shou
 output can show (1e-12 relative for the means, one particle's mass for the flux); np 2+2 must
 lie within 3 times that noise of np 1+1.
 
-usage: riser_mpi_check.py TUTORIAL MAKE_PARTICLES WORKDIR PCDDFOAM PCDD_LIGGGHTS
+usage: riser_mpi_check.py TUTORIAL MAKE_PARTICLES WORKDIR PCDDFOAM PCDD_LIGGGHTS [SCHEME]
+SCHEME: the coupling scheme of all three runs, sequential (default) or concurrent.
 Every program runs under `timeout`; leftovers are killed at exit."""
 import atexit
 import os
@@ -30,6 +31,7 @@ import sys
 import time
 
 TUTORIAL, MAKE, WORK, FOAM, LMP = sys.argv[1:6]
+SCHEME = sys.argv[6] if len(sys.argv) > 6 else "sequential"
 N = int(os.environ.get("PCDD_MPI_RISER_PARTICLES", 1000))
 NSTEPS = int(os.environ.get("PCDD_MPI_RISER_STEPS", 4000))  # DEM steps of 2.5e-7 s
 THERMO = 200
@@ -100,6 +102,8 @@ def make_case(name, p_tolerance=None):
         old = float(found.group(1))
         text = text[:found.start(1)] + repr(old * p_tolerance) + text[found.end(1):]
         open(solution, "w").write(text)
+    with open(os.path.join(case, "constant", "pcddProperties"), "a") as f:
+        f.write(f"\ncouplingScheme  {SCHEME};\n")
     inp = os.path.join(case, "in.microRiser")
     edit(inp, "outlet 39.9e-3", "outlet 9.9e-3")
     edit(inp, "thermo          2000", f"thermo          {THERMO}")
@@ -230,6 +234,8 @@ def main():
         wall = coupled_run(case, nprocs)
         print(f"{name}: {NSTEPS} DEM steps, {N} particles, {nprocs}+{nprocs} ranks: {wall:.1f} s wall")
         runs[name], quantum = check_run(name, case, nprocs)
+        if f"coupling scheme {SCHEME}" not in open(os.path.join(case, "log.pcddFoam")).read():
+            fail(f"{name}: log.pcddFoam does not say 'coupling scheme {SCHEME}'")
     bad = []
     print(f"{'output':28s} {'np 1+1':>14s} {'np 2+2':>14s} {'perturbed 1+1':>14s} "
           f"{'|np2 - np1|':>11s} {'drift':>9s} {'quantum':>9s}")

@@ -1,0 +1,196 @@
+#!/usr/bin/env python3
+"""Benchmark (figures, not a test): the coupled micro riser of tutorials/microRiser (the whole
+case: 8230 particles, 10 x 160 gas cells, socket transport) with each coupling scheme, and the
+CPU that waiting costs under mpirun, side by side and interleaved in one invocation.
+
+Each variant is (label, scheme, DEM ranks, gas ranks, build): the case is a fresh copy of the
+tutorial (the same particle fill, seed 1), run as the tutorial's Allrun runs it (pcddFoam
+listens, pcdd-liggghts connects; no report, no gas writes, one particle dump at the end). Per
+run: wall time, the CPU time (user + system, from the OS via wait4; for mpirun, the ranks it
+waited for are included) of each program, and the outputs that the lag changes: the mean
+particle vertical velocity (thermo c_vymean) at the end and averaged over the thermo lines, the
+mean kernel porosity, and the solids mass that left at the outlet (fix riser/feed's flux file).
+
+usage: run_schemes.py WORKDIR --build DIR [--build-before DIR] [--time 0.002] [--repeat 2]
+                      [--variants seq,conc,seq-mpi,conc-mpi,before-mpi]
+  seq / conc:           sequential / concurrent, 1 + 1 processes
+  seq-mpi / conc-mpi:   the DEM on 2 MPI ranks, the gas on 1 (the issue's measurement)
+  before-mpi:           seq-mpi with the programs of --build-before (a build without the
+                        project's idle waiting: MPI ranks busy-poll while they wait)
+Needs blockMesh on PATH; sets WM_PROJECT_DIR=/usr/share/openfoam if unset."""
+import argparse
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
+TUTORIAL = os.path.join(REPO, "tutorials", "microRiser")
+MAKE = os.path.join(REPO, "liggghts-plugin", "tools", "make_particles.py")
+DT_DEM, RATIO = 2.5e-7, 8
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none"]
+VARIANTS = {
+    "seq": ("sequential, 1 + 1", "sequential", 1, "build"),
+    "conc": ("concurrent, 1 + 1", "concurrent", 1, "build"),
+    "seq-mpi": ("sequential, DEM 2 ranks + gas 1", "sequential", 2, "build"),
+    "conc-mpi": ("concurrent, DEM 2 ranks + gas 1", "concurrent", 2, "build"),
+    "before-mpi": ("sequential, DEM 2 ranks + gas 1, build without idle waiting", "sequential", 2,
+                   "before"),
+}
+
+
+def wait_rusage(proc, timeout):
+    """Waits for proc; returns (exit code, CPU seconds of it and the children it waited for)."""
+    t0 = time.time()
+    while True:
+        pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
+        if pid:
+            proc.returncode = os.waitstatus_to_exitcode(status)
+            return proc.returncode, ru.ru_utime + ru.ru_stime
+        if time.time() - t0 > timeout:
+            proc.kill()
+            raise SystemExit(f"{proc.args} still runs after {timeout} s: killed")
+        time.sleep(0.02)
+
+
+def edit(path, pattern, replacement):
+    text, n = re.subn(pattern, replacement, open(path).read())
+    if n != 1:
+        raise SystemExit(f"{path}: no match for {pattern}")
+    open(path, "w").write(text)
+
+
+def make_case(work, name, scheme, nsteps):
+    case = os.path.join(work, name)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
+        "log.*", "post", "report", "VTK", "postProcessing", "polyMesh", "processor*",
+        "coupling.endpoint", "riser.data", "[1-9]*", "0.*"))
+    os.makedirs(os.path.join(case, "post"))
+    control = os.path.join(case, "system", "controlDict")
+    edit(control, r"(?m)^endTime\s+[^;]*;", f"endTime         {nsteps * DT_DEM!r};")
+    edit(control, r"(?m)^writeInterval\s+[^;]*;", f"writeInterval   {10 * nsteps};")  # no writes
+    with open(os.path.join(case, "constant", "pcddProperties"), "a") as f:
+        f.write(f"\ncouplingScheme  {scheme};\n")
+    subprocess.run([sys.executable, MAKE, "randomslab", "riser.data", "8230", "2.5e-3", "40e-3",
+                    "54e-6", "1"], cwd=case, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["blockMesh"], cwd=case, check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.STDOUT)
+    return case
+
+
+def outputs(case):
+    """Mean particle vy at the end and over the thermo lines, mean kernel porosity at the end,
+    the solids mass that left at the outlet."""
+    rows = []
+    header = None
+    for line in open(os.path.join(case, "log.liggghts"), errors="replace"):
+        w = line.split()
+        if w[:1] == ["Step"]:
+            header = w
+        elif header and line.startswith("Loop time"):
+            header = None
+        elif header and w and re.fullmatch(r"\d+", w[0]) and len(w) == len(header):
+            rows.append(dict(zip(header, map(float, w))))
+    mass = 0.0
+    for line in open(os.path.join(case, "post", "outlet_flux.dat")):
+        if line.strip() and not line.startswith("#"):
+            mass += float(line.split()[2])
+    return dict(vy_end=rows[-1]["vymean"], vy_avg=statistics.mean(r["vymean"] for r in rows),
+                eps_end=rows[-1]["epsmean"], mass_out=mass)
+
+
+def run(key, work, exes, nsteps, rep):
+    label, scheme, dem_np, which = VARIANTS[key]
+    foam, lmp = exes[which]
+    case = make_case(work, f"{key}_{rep}", scheme, nsteps)
+    env = dict(os.environ)
+    t0 = time.time()
+    fp = subprocess.Popen([foam], cwd=case, env=env, stdout=open(os.path.join(case, "log.pcddFoam"), "w"),
+                          stderr=subprocess.STDOUT)
+    path = os.path.join(case, "coupling.endpoint")
+    for _ in range(2400):
+        if os.path.exists(path) and open(path).read().strip():
+            break
+        if fp.poll() is not None:
+            raise SystemExit(f"pcddFoam ended early: {case}/log.pcddFoam")
+        time.sleep(0.025)
+    endpoint = open(path).read().strip()
+    cmd = [lmp, "-in", "in.microRiser", "-log", "log.liggghts", "-var", "endpoint", endpoint,
+           "-var", "nsteps", str(nsteps), "-var", "dump_every", str(nsteps), "-var", "vtk_every",
+           str(nsteps)]
+    if dem_np > 1:
+        cmd = MPIRUN + ["-np", str(dem_np)] + cmd
+    lp = subprocess.Popen(cmd, cwd=case, env=env, stdout=open(os.path.join(case, "log.liggghts.screen"), "w"),
+                          stderr=subprocess.STDOUT)
+    lrc, lcpu = wait_rusage(lp, 3600)
+    frc, fcpu = wait_rusage(fp, 120)
+    wall = time.time() - t0
+    if lrc or frc:
+        raise SystemExit(f"{key}: exit codes {lrc} (pcdd-liggghts), {frc} (pcddFoam) in {case}")
+    return dict(wall=wall, dem_cpu=lcpu, gas_cpu=fcpu, cpu=lcpu + fcpu, **outputs(case))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("work")
+    ap.add_argument("--build", required=True)
+    ap.add_argument("--build-before")
+    ap.add_argument("--time", type=float, default=0.002)
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--variants", default="seq,conc")
+    a = ap.parse_args()
+    os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")  # v1912 finds etc/ by it
+    keys = a.variants.split(",")
+    a.build = os.path.abspath(a.build)
+    if a.build_before:
+        a.build_before = os.path.abspath(a.build_before)
+    exes = {"build": (os.path.join(a.build, "bin", "pcddFoam"),
+                      os.path.join(a.build, "liggghts-plugin", "pcdd-liggghts"))}
+    if a.build_before:
+        exes["before"] = (os.path.join(a.build_before, "bin", "pcddFoam"),
+                          os.path.join(a.build_before, "liggghts-plugin", "pcdd-liggghts"))
+    nsteps = round(a.time / DT_DEM)
+    os.makedirs(a.work, exist_ok=True)
+    started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    load0 = os.getloadavg()[0]
+    results = {k: [] for k in keys}
+    for rep in range(a.repeat):
+        for k in keys:
+            r = run(k, a.work, exes, nsteps, rep)
+            results[k].append(r)
+            print(f"{k} #{rep}: wall {r['wall']:.1f} s, CPU DEM {r['dem_cpu']:.1f} s + gas "
+                  f"{r['gas_cpu']:.1f} s; vy end {r['vy_end']:.6g} m/s, mass out {r['mass_out']:.4g} kg",
+                  flush=True)
+    load1 = os.getloadavg()[0]
+
+    def med(k, f):
+        v = [r[f] for r in results[k]]
+        return f"{statistics.median(v):.1f} ({min(v):.1f}–{max(v):.1f})"
+
+    lines = [f"{a.time} s simulated = {nsteps} DEM steps, {nsteps // RATIO} gas steps, 8230 particles; "
+             f"median (min–max) of {a.repeat} interleaved runs; started {started}, load average "
+             f"{load0:.1f} at the start, {load1:.1f} at the end", "",
+             "| variant | wall [s] | DEM CPU [s] | gas CPU [s] | CPU total / wall |",
+             "|---|---|---|---|---|"]
+    for k in keys:
+        ratio = statistics.median(r["cpu"] / r["wall"] for r in results[k])
+        lines.append(f"| {k}: {VARIANTS[k][0]} | {med(k, 'wall')} | {med(k, 'dem_cpu')} | "
+                     f"{med(k, 'gas_cpu')} | {ratio:.2f} |")
+    lines += ["", "| variant (run #0) | mean vy at the end [m/s] | mean vy over thermo lines [m/s] | "
+              "mean ε_i at the end | solids mass out [kg] |", "|---|---|---|---|---|"]
+    for k in keys:
+        r = results[k][0]
+        lines.append(f"| {k} | {r['vy_end']:.9g} | {r['vy_avg']:.9g} | {r['eps_end']:.9g} | "
+                     f"{r['mass_out']:.6g} |")
+    text = "\n".join(lines) + "\n"
+    open(os.path.join(a.work, "figures.md"), "w").write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
