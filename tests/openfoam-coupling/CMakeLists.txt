@@ -7,7 +7,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(_modes settling settling-mpi settling-concurrent settling-mpi-concurrent dem-killed dem-stopped
     foam-killed mismatch-step-ratio mismatch-drag-law mismatch-coupling-scheme
     run-length-mismatch
-    bad-endpoint missing-endpoint bad-timeout adjust-time-step bad-coupling-scheme)
+    bad-endpoint missing-endpoint bad-timeout adjust-time-step bad-coupling-scheme concurrent-inprocess)
 foreach(mode IN LISTS _modes)
   add_test(NAME openfoam_coupling.${mode}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/foam_coupling_check.py ${mode}

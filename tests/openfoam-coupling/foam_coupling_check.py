@@ -6,7 +6,7 @@ faults of such a run.
 usage: foam_coupling_check.py MODE TUTORIAL WORKDIR PCDDFOAM PCDD_LIGGGHTS SETTLING_REFERENCE
 MODE: settling | settling-mpi | settling-concurrent | settling-mpi-concurrent | dem-killed |
       dem-stopped | foam-killed | mismatch-step-ratio | mismatch-drag-law |
-      mismatch-coupling-scheme | run-length-mismatch |
+      mismatch-coupling-scheme | run-length-mismatch | concurrent-inprocess |
       bad-endpoint | bad-timeout | adjust-time-step | missing-endpoint | bad-coupling-scheme
 
 Every process runs under a time-out (and is killed at exit), so nothing can hang the suite."""
@@ -387,6 +387,11 @@ elif MODE == "settling-mpi-concurrent":
     settling_mpi("concurrent")
 elif MODE == "bad-coupling-scheme":
     bad_input("bad_coupling_scheme", PROPS, "dragModel", "couplingScheme staggered;\ndragModel",
+              "entry 'couplingScheme'")
+elif MODE == "concurrent-inprocess":
+    # The in-process DEM runs in the solver's thread: concurrent is refused, naming the entry.
+    bad_input("concurrent_inprocess", PROPS, "type            socket;",
+              "type inProcess; demInput \"in.settling\";\n}\ncouplingScheme concurrent;\nx\n{",
               "entry 'couplingScheme'")
 elif MODE == "run-length-mismatch":
     run_length_mismatch()
