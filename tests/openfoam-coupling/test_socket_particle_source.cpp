@@ -123,7 +123,6 @@ TEST(SocketParticleSource, ConcurrentSchemeDeliversTheGasDataBeforeTheSolve) {
   SocketSourceSettings st = settings(ep);
   st.coupling_scheme = "concurrent";
   SocketParticleSource source(st);
-  ASSERT_TRUE(source.supports_concurrent());
   std::promise<void> dem_has_gas[2];
   auto peer = std::async(std::launch::async, [&] {
     auto p = dem(ep);

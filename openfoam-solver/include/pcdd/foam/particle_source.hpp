@@ -54,8 +54,7 @@ class ParticleSource {
   // step (beta, gas_velocity, grad_p), so that the DEM integrates the interval while the gas
   // solves it; await_impulses() after the solve, which waits for the DEM's impulses of the
   // step (impulse_received()). Only a source whose DEM runs in another program can overlap
-  // with the gas; the others say no here and throw std::logic_error from both calls.
-  virtual bool supports_concurrent() const { return false; }
+  // with the gas (the socket source); the others throw std::logic_error from both calls.
   virtual void send_gas(const GasAtParticles& gas);
   virtual void await_impulses();
   // The drag impulse each particle of the last particles() set actually received over the

@@ -67,7 +67,6 @@ class SocketParticleSource final : public ParticleSource {
   std::string describe() const override;
   const ParticleSet& particles(double time, double dt) override;
   void receive(const GasAtParticles& gas) override;
-  bool supports_concurrent() const override { return true; }
   void send_gas(const GasAtParticles& gas) override;
   void await_impulses() override;
   const std::vector<Vec3>* impulse_received() const override { return &impulse_; }
