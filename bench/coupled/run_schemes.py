@@ -7,7 +7,8 @@ Each variant is (label, scheme, DEM ranks, gas ranks, build): the case is a fres
 tutorial (the same particle fill, seed 1), run as the tutorial's Allrun runs it (pcddFoam
 listens, pcdd-liggghts connects; no report, no gas writes, one particle dump at the end). Per
 run: wall time, the CPU time (user + system, from the OS via wait4; for mpirun, the ranks it
-waited for are included) of each program, and the outputs that the lag changes: the mean
+waited for are included) of each program, the seconds both programs ran at the same time (1 + 1
+runs: /proc schedstat of both, sampled every ~1 ms; wait_both), and the outputs that the lag changes: the mean
 particle vertical velocity (thermo c_vymean) at the end and averaged over the thermo lines, the
 mean kernel porosity, and the solids mass that left at the outlet (fix riser/feed's flux file).
 
@@ -43,18 +44,42 @@ VARIANTS = {
 }
 
 
-def wait_rusage(proc, timeout):
-    """Waits for proc; returns (exit code, CPU seconds of it and the children it waited for)."""
+def on_cpu(pid):
+    """Seconds the process's main thread has run on a core (/proc/PID/schedstat, ns), or None."""
+    try:
+        with open(f"/proc/{pid}/schedstat") as f:
+            return int(f.read().split()[0]) * 1e-9
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def wait_both(dem, gas, timeout):
+    """Waits for both programs; returns their (exit code, CPU seconds) and the seconds both
+    ran at the same time: every ~1 ms, the smaller of the two programs' increments of time on
+    a core (/proc schedstat of the main threads). Taking turns, that stays near the start-up
+    (both read their input at once) and the hand-overs; overlapping, it grows with the run, as
+    far as the free cores allow. It shows the overlap whatever the load."""
     t0 = time.time()
-    while True:
-        pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            proc.returncode = os.waitstatus_to_exitcode(status)
-            return proc.returncode, ru.ru_utime + ru.ru_stime
+    done, both = {}, 0.0
+    last = [on_cpu(dem.pid), on_cpu(gas.pid)]
+    while len(done) < 2:
         if time.time() - t0 > timeout:
-            proc.kill()
-            raise SystemExit(f"{proc.args} still runs after {timeout} s: killed")
-        time.sleep(0.02)
+            for p in (dem, gas):
+                p.kill()
+            raise SystemExit(f"still running after {timeout} s: killed")
+        now = [on_cpu(dem.pid), on_cpu(gas.pid)]
+        if None not in now and None not in last:
+            both += max(0.0, min(now[0] - last[0], now[1] - last[1]))
+        last = now
+        for name, p in (("dem", dem), ("gas", gas)):
+            if name in done:
+                continue
+            pid, status, ru = os.wait4(p.pid, os.WNOHANG)
+            if pid:
+                p.returncode = os.waitstatus_to_exitcode(status)
+                done[name] = (p.returncode, ru.ru_utime + ru.ru_stime)
+        time.sleep(0.001)
+    return done["dem"], done["gas"], both
 
 
 def edit(path, pattern, replacement):
@@ -127,12 +152,13 @@ def run(key, work, exes, nsteps, rep):
         cmd = MPIRUN + ["-np", str(dem_np)] + cmd
     lp = subprocess.Popen(cmd, cwd=case, env=env, stdout=open(os.path.join(case, "log.liggghts.screen"), "w"),
                           stderr=subprocess.STDOUT)
-    lrc, lcpu = wait_rusage(lp, 3600)
-    frc, fcpu = wait_rusage(fp, 120)
+    (lrc, lcpu), (frc, fcpu), overlap = wait_both(lp, fp, 3600)
     wall = time.time() - t0
     if lrc or frc:
         raise SystemExit(f"{key}: exit codes {lrc} (pcdd-liggghts), {frc} (pcddFoam) in {case}")
-    return dict(wall=wall, dem_cpu=lcpu, gas_cpu=fcpu, cpu=lcpu + fcpu, **outputs(case))
+    # With mpirun the DEM process sampled is mpirun itself (asleep): no overlap figure.
+    return dict(wall=wall, dem_cpu=lcpu, gas_cpu=fcpu, cpu=lcpu + fcpu,
+                overlap=overlap if dem_np == 1 else float("nan"), **outputs(case))
 
 
 def main():
@@ -164,7 +190,7 @@ def main():
             r = run(k, a.work, exes, nsteps, rep)
             results[k].append(r)
             print(f"{k} #{rep}: wall {r['wall']:.1f} s, CPU DEM {r['dem_cpu']:.1f} s + gas "
-                  f"{r['gas_cpu']:.1f} s; vy end {r['vy_end']:.6g} m/s, mass out {r['mass_out']:.4g} kg",
+                  f"{r['gas_cpu']:.1f} s, both on a core {r['overlap']:.1f} s; vy end {r['vy_end']:.6g} m/s, mass out {r['mass_out']:.4g} kg",
                   flush=True)
     load1 = os.getloadavg()[0]
 
@@ -175,12 +201,13 @@ def main():
     lines = [f"{a.time} s simulated = {nsteps} DEM steps, {nsteps // RATIO} gas steps, 8230 particles; "
              f"median (min–max) of {a.repeat} interleaved runs; started {started}, load average "
              f"{load0:.1f} at the start, {load1:.1f} at the end", "",
-             "| variant | wall [s] | DEM CPU [s] | gas CPU [s] | CPU total / wall |",
-             "|---|---|---|---|---|"]
+             "| variant | wall [s] | DEM CPU [s] | gas CPU [s] | CPU total / wall | both on a core [s] |",
+             "|---|---|---|---|---|---|"]
     for k in keys:
         ratio = statistics.median(r["cpu"] / r["wall"] for r in results[k])
+        overlap = statistics.median(r["overlap"] for r in results[k])
         lines.append(f"| {k}: {VARIANTS[k][0]} | {med(k, 'wall')} | {med(k, 'dem_cpu')} | "
-                     f"{med(k, 'gas_cpu')} | {ratio:.2f} |")
+                     f"{med(k, 'gas_cpu')} | {ratio:.2f} | {overlap:.1f} |")
     lines += ["", "| variant (run #0) | mean vy at the end [m/s] | mean vy over thermo lines [m/s] | "
               "mean ε_i at the end | solids mass out [kg] |", "|---|---|---|---|---|"]
     for k in keys:
