@@ -1,7 +1,8 @@
 // SocketParticleSource (the gas solver's side of the coupling) against a scripted DEM
 // participant in another thread: ids and per-particle data round-trip, impulses are matched by
 // id whatever their order, a particle missing from the reply received nothing, an unknown id or
-// a changed gas step is an error, and the DEM learns the CFD settings at the handshake.
+// a changed gas step is an error, and the DEM learns the CFD settings at the handshake; with
+// the concurrent scheme the gas data reach the DEM before the gas step is solved.
 #include <gtest/gtest.h>
 
 #include <chrono>
