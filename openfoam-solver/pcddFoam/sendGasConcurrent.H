@@ -1,6 +1,7 @@
-// Concurrent coupling scheme (couplingScheme concurrent; end of updateParticles.H): the gas at
-// the particles at the START of step k goes to the DEM now, before the gas solves the step,
-// so that the DEM integrates interval k while the gas solves it. It holds β_i of this step
+// Concurrent coupling scheme (couplingScheme concurrent; in updateParticles.H as soon as β_i
+// is known, before the drag is deposited into the matrix coefficients): the gas at the
+// particles at the START of step k goes to the DEM now, before the gas solves the step, so
+// that the DEM integrates interval k while the gas solves it. It holds β_i of this step
 // (the slip u^k − v^k, the same β as the gas matrix gets: the drag stays semi-implicit on both
 // sides), u^k at the particles of t_k (Ui above: the fields of t_k, the last step's solution)
 // and ∇p of the fields of t_k. The DEM's impulses of the step are awaited at its end

@@ -72,6 +72,12 @@ if (particleSource)
         gasAtParticles.beta[i] = betaI[i];
     }
 
+    if (concurrentScheme)
+    {
+        // As soon as β_i is known: the deposition below is not needed by the DEM.
+        #include "sendGasConcurrent.H"
+    }
+
     // Kd = Σ_i w_ic β_i / (ρ V'_c), KdUp = Σ_i w_ic β_i v_i / (ρ V'_c)
     scalarField& kd = Kd.primitiveFieldRef();
     vectorField& kdUp = KdUp.primitiveFieldRef();
@@ -88,9 +94,4 @@ if (particleSource)
     kdUp += dragDeficitApplied/(rhoV*runTime.deltaTValue());
     Kd.correctBoundaryConditions();
     KdUp.correctBoundaryConditions();
-
-    if (concurrentScheme)
-    {
-        #include "sendGasConcurrent.H"
-    }
 }
