@@ -64,9 +64,14 @@ coupling::CouplingSettings InProcessParticleSource::handshake(
   mine.start_time = settings_.start_time;
   mine.drag_law = settings_.drag_law;
   mine.porosity_source = settings_.porosity_source;
-  // The DEM runs in the gas solver's thread: the two cannot overlap, so this side takes turns
-  // (a DEM asking for coupling_scheme concurrent gets a mismatch naming it).
+  // The DEM runs in the gas solver's thread: the two cannot overlap, so this side takes turns;
+  // a DEM asking for the concurrent scheme gets the mismatch naming it, and why.
   mine.coupling_scheme = "sequential";
+  if (dem.coupling_scheme == "concurrent")
+    throw coupling::HandshakeMismatch(
+        "coupling_scheme", "'sequential'",
+        "'concurrent' (with transport inprocess the DEM runs in the gas solver's own thread and "
+        "cannot run while the gas solves: the concurrent scheme needs transport socket)");
   // The same settings on every rank: a mismatch throws on every rank.
   const coupling::CouplingSettings agreed = coupling::agree_settings(mine, dem);
   steps_per_coupling_ =

@@ -66,6 +66,7 @@ pcdd_coupling_bad_input(coupling.connect_timeout_not_a_number "${_cpl} transport
 pcdd_coupling_bad_input(coupling.read_timeout_negative "${_cpl} transport socket ${_ep} read_timeout -2" "keyword 'read_timeout' must be positive")
 pcdd_coupling_bad_input(coupling.read_timeout_no_value "${_cpl} transport socket ${_ep} read_timeout" "keyword 'read_timeout' needs a value")
 pcdd_coupling_bad_input(coupling.porosity_source_misspelled "${_cpl} transport socket ${_ep} porosity_source kernal" "keyword 'porosity_source' must be 'cell' or 'kernel'")
+pcdd_coupling_bad_input(coupling.coupling_scheme_misspelled "${_cpl} transport socket ${_ep} coupling_scheme parallel" "keyword 'coupling_scheme' must be 'sequential' or 'concurrent'")
 pcdd_coupling_bad_input(coupling.kernel_without_porosity "${_cpl} transport socket ${_ep} porosity_source kernel" "needs keyword 'porosity'")
 pcdd_coupling_bad_input(coupling.porosity_fix_unknown "${_cpl} transport socket ${_ep} porosity f_eps" "keyword 'porosity': no fix with ID 'eps'")
 pcdd_coupling_bad_input(coupling.keyword_misspelled "${_cpl} transport socket endpiont unix:/tmp/x.sock" "unknown keyword 'endpiont'")

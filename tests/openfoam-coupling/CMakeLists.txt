@@ -50,7 +50,8 @@ endforeach()
 # particle count and momentum conserved and time averages within the run-to-run noise of np 1;
 # bad input and DEM-side errors end the program non-zero.
 if(PCDD_FOAM_HAVE_LIGGGHTS)
-  set(_inprocess_modes vs-socket mpi missing-input input-not-file drag-law-mismatch dem-error dem-error-np2
+  set(_inprocess_modes vs-socket mpi missing-input input-not-file drag-law-mismatch
+      coupling-scheme-mismatch dem-error dem-error-np2
       dem-ends-early dem-too-long no-parallel)
   foreach(mode IN LISTS _inprocess_modes)
     add_test(NAME openfoam_coupling.inprocess-${mode}

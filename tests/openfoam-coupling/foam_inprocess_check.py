@@ -5,7 +5,8 @@ solver, fix coupling/pcdd transport inprocess) on a short riser made from tutori
 re-feed), against the socket transport (pcdd-liggghts + pcddFoam) and against itself on 2 ranks.
 
 usage: foam_inprocess_check.py MODE TUTORIAL WORKDIR PCDDFOAM PCDD_LIGGGHTS MAKE_PARTICLES
-MODE: vs-socket | mpi | missing-input | input-not-file | drag-law-mismatch | dem-error |
+MODE: vs-socket | mpi | missing-input | input-not-file | drag-law-mismatch |
+      coupling-scheme-mismatch | dem-error |
       dem-error-np2 | no-parallel |
       dem-ends-early | dem-too-long
 
@@ -378,6 +379,12 @@ def main():
     elif MODE == "drag-law-mismatch":
         bad_input("drag_law_mismatch", lambda c: edit(
             os.path.join(c, "in.microRiser"), "drag_law PCDD", "drag_law WenYu"), ["drag_law"])
+    elif MODE == "coupling-scheme-mismatch":
+        # The in-process DEM runs in the solver's thread and takes turns: a DEM input asking
+        # for the concurrent scheme stops at the handshake, naming the setting.
+        bad_input("coupling_scheme_mismatch", lambda c: edit(
+            os.path.join(c, "in.microRiser"), "drag_law PCDD",
+            "drag_law PCDD coupling_scheme concurrent"), ["coupling_scheme"])
     elif MODE in ("dem-error", "dem-error-np2"):
         # A LIGGGHTS ERROR in the middle of the coupled run (a division by zero in a variable
         # printed at step 40 of 80): the whole program stops non-zero, on 1 or 2 ranks.
