@@ -152,6 +152,23 @@ def first_interval_impulse(case, scheme):
         fail("the concurrent scheme's first interval must see the still gas of t = 0 (u = 0)")
 
 
+def same_first_gas_step(a, b):
+    """The first gas step is the same in both schemes (the particle state of t = 0, nothing
+    pending from a step before): its record lines (drag sums, solid volumes; gas loss) must be
+    equal to the last digit. From the second step on the particle states differ."""
+    settling(b.split("_")[1])
+    for name, cols in (("conservation.dat", slice(None)), ("momentumExchange.dat", slice(0, 4))):
+        rows = [[l.split() for l in text(os.path.join(WORK, c), "postProcessing/pcddFoam/" + name)
+                 .splitlines() if l.strip() and not l.startswith("#")] for c in (a, b)]
+        if rows[0][0][cols] != rows[1][0][cols]:
+            fail(f"{name}: the first gas step differs between the schemes: {rows[0][0][cols]} vs "
+                 f"{rows[1][0][cols]}")
+        if rows[0][1] == rows[1][1]:
+            fail(f"{name}: the second gas step is the same in both schemes (no lag?)")
+    print("first gas step: conservation.dat and the gas loss of momentumExchange.dat equal in "
+          "both schemes; second step differs")
+
+
 def settling(scheme=None):
     """The tutorial's short variant through its Allrun (its check.py: terminal velocity 1 %,
     RK4 history 2 %, momentum to round-off with the pending last correction, hydrostatics).
@@ -383,6 +400,7 @@ elif MODE == "mismatch-coupling-scheme":
              dem_edit=("porosity_source cell", "porosity_source cell coupling_scheme concurrent"))
 elif MODE == "settling-concurrent":
     settling("concurrent")
+    same_first_gas_step("settling_concurrent", "settling_sequential")
 elif MODE == "settling-mpi-concurrent":
     settling_mpi("concurrent")
 elif MODE == "bad-coupling-scheme":
