@@ -13,8 +13,9 @@
 // Collective: every rank of `comm` calls it at the same point, before the collective that
 // distributes rank 0's result. Header-only so that pcdd::coupling itself needs no MPI.
 #include <mpi.h>
-
 #include <time.h>
+
+#include <algorithm>
 
 namespace pcdd::coupling {
 
@@ -38,9 +39,7 @@ inline void wait_for_root_idle(MPI_Comm comm, int root = 0) {
     if (done) return;
     const timespec pause{0, sleep_us * 1000};
     nanosleep(&pause, nullptr);
-    if (sleep_us < kMaxSleepMicroseconds) sleep_us = sleep_us * 2 > kMaxSleepMicroseconds
-                                                         ? kMaxSleepMicroseconds
-                                                         : sleep_us * 2;
+    sleep_us = std::min(2 * sleep_us, kMaxSleepMicroseconds);
   }
 }
 
