@@ -45,7 +45,7 @@ bool inProcessSource = false;
     {
         FatalIOErrorInFunction(pcddProperties)
             << "sub-dictionary 'particleSource' missing in "
-            << pcddProperties.name() << " (type file | none | socket)"
+            << pcddProperties.name() << " (type file | none | socket | inProcess)"
             << exit(FatalIOError);
     }
     const dictionary& srcDict = pcddProperties.subDict("particleSource");

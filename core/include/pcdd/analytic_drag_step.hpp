@@ -3,7 +3,7 @@
 // F_o (contact, cohesion, gravity, pressure gradient) held constant over the step,
 //     m dv/dt = β (u − v) + F_o
 // has the solution  v(t+Δt) = v_∞ + (v − v_∞) e^(−Δt/τ),  v_∞ = u + F_o/β,  τ = m/β.
-// It is stable for any Δt/τ (fine particles have τ far below the DEM step), and the drag
+// It is stable for any Δt/τ (a stiff drag, τ below the step, needs no smaller step), and the drag
 // impulse it returns is exactly what the particle received, so the gas can be given its
 // negative and momentum is conserved to round-off. Computed with expm1 so that β → 0
 // recovers the explicit update v + F_o Δt/m without cancellation.
