@@ -178,14 +178,20 @@ TimeScale contact_time_scale(LAMMPS* lmp, double impact_velocity) {
 }
 
 TimeScale vdw_time_scale_at_h0(LAMMPS* lmp) {
-  TimeScale out;
   FixCohesionHamaker* vdw = nullptr;
   for (int k = 0; k < lmp->modify->nfix && !vdw; ++k)
     vdw = dynamic_cast<FixCohesionHamaker*>(lmp->modify->fix[k]);
   if (!vdw) {
+    TimeScale out;
     out.note = "no fix cohesion/hamaker";
     return out;
   }
+  return vdw_time_scale_at_h0(lmp, *vdw);
+}
+
+TimeScale vdw_time_scale_at_h0(LAMMPS* lmp, const FixCohesionHamaker& fix) {
+  TimeScale out;
+  const FixCohesionHamaker* vdw = &fix;
   const int nt = lmp->atom->ntypes;
   const Lightest light = lightest_per_type(lmp);
   for (int i = 1; i <= nt; ++i)

@@ -29,9 +29,21 @@ struct TimeScale {
 // characteristicVelocity its stiffness is derived from (impact_velocity if none is defined).
 TimeScale contact_time_scale(LAMMPS_NS::LAMMPS* lmp, double impact_velocity);
 
+class FixCohesionHamaker;
+
 // Shortest van der Waals time scale π √(m_eff / k_vdW(H0)) of the first fix cohesion/hamaker,
 // over particle pairs (lightest particles per type) and its walls (the lightest particle).
 TimeScale vdw_time_scale_at_h0(LAMMPS_NS::LAMMPS* lmp);
+// The same for a given fix cohesion/hamaker (after its init()); what fix cohesion/hamaker's
+// own check (DEM-only runs) compares the DEM step with.
+TimeScale vdw_time_scale_at_h0(LAMMPS_NS::LAMMPS* lmp, const FixCohesionHamaker& vdw);
+
+// Steps per t_vdW at which the checks of the DEM step against the vdW time scale at H0 warn
+// (advised limit, ω Δt <= 1 with ω = π/t_vdW) and stop (ω Δt > 2, velocity Verlet's bound for
+// a spring of that stiffness); why: liggghts-plugin/doc/fix_coupling_pcdd.txt "Start-up
+// checks" (b). fix_coupling_pcdd_checks.cpp holds the same two numbers as its own constants.
+constexpr double kVdwAdvisedStepsPerTimeScale = 3.14159265358979323846;
+constexpr double kVdwStopStepsPerTimeScale = 3.14159265358979323846 / 2.0;
 
 // The characteristicVelocity of `fix property/global` if there is one, else `fallback`.
 double characteristic_velocity(LAMMPS_NS::LAMMPS* lmp, double fallback, bool& found);

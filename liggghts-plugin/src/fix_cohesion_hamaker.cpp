@@ -9,6 +9,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "coupling_startup_checks.h"
 #include "error.h"
 #include "fix_mesh_surface.h"
 #include "fix_property_global.h"
@@ -44,6 +45,16 @@ const char* const kStyle = "fix cohesion/hamaker";
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+std::string g6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+std::string g10(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
 }  // namespace
@@ -83,8 +94,14 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
       }
       w.law.hamaker_constant = in.non_negative("wall " + kind + " hamaker constant");
       walls_.push_back(w);
+    } else if (kw == "check") {
+      const std::string mode = in.word("check");
+      if (mode == "error") check_mode_ = CheckMode::error;
+      else if (mode == "warn") check_mode_ = CheckMode::warn;
+      else if (mode == "off") check_mode_ = CheckMode::off;
+      else in.fail("keyword 'check' must be 'error', 'warn' or 'off', got '" + mode + "'");
     } else {
-      in.fail("unknown keyword '" + kw + "' (known: s_max, h0, wall)");
+      in.fail("unknown keyword '" + kw + "' (known: s_max, h0, wall, check)");
     }
   }
   if (s_max_ < 0.0)
@@ -126,7 +143,13 @@ FixCohesionHamaker::~FixCohesionHamaker() {
   memory->destroy(output_);
 }
 
-int FixCohesionHamaker::setmask() { return PRE_FORCE; }
+// PRE_EXCHANGE, PRE_NEIGHBOR: the count of lost particles around LIGGGHTS' exchange.
+int FixCohesionHamaker::setmask() { return PRE_FORCE | PRE_EXCHANGE | PRE_NEIGHBOR; }
+
+void FixCohesionHamaker::setup_pre_exchange() { lost_.start_run(lmp); }
+void FixCohesionHamaker::pre_exchange() { lost_.before_exchange(lmp); }
+void FixCohesionHamaker::setup_pre_neighbor() { lost_.after_exchange(lmp, *this); }
+void FixCohesionHamaker::pre_neighbor() { lost_.after_exchange(lmp, *this); }
 
 void FixCohesionHamaker::read_hamaker_constants() {
   ntypes_ = atom->ntypes;
@@ -164,6 +187,9 @@ void FixCohesionHamaker::resolve_meshes() {
 }
 
 void FixCohesionHamaker::init() {
+  // Positions read from a damaged restart or data file stop here, before LIGGGHTS bins them.
+  require_finite_positions(lmp, *this, "at the start of a run");
+  lost_.init(lmp, *this);
   read_hamaker_constants();
   resolve_meshes();
   pair_ = force->pair_match("gran", 0);
@@ -193,7 +219,75 @@ void FixCohesionHamaker::setup(int) {
   }
 }
 
-void FixCohesionHamaker::setup_pre_force(int vflag) { pre_force(vflag); }
+void FixCohesionHamaker::setup_pre_force(int vflag) {
+  check_dem_step();
+  pre_force(vflag);
+}
+
+void FixCohesionHamaker::post_run() { lost_.end_run(lmp, *this); }
+
+bool FixCohesionHamaker::coupled_run() const {
+  for (int k = 0; k < modify->nfix; ++k)
+    if (std::strcmp(modify->fix[k]->style, "coupling/pcdd") == 0) return true;
+  return false;
+}
+
+// The snap-in under the attraction at H0 must be resolved by the DEM step in DEM-only runs
+// as much as in coupled ones: the same time scale (coupling_startup_checks.cpp) and the same
+// limits as fix coupling/pcdd's start-up check (b). In a coupled run that fix checks it (after
+// its handshake, telling the CFD side why it stops), so it is not checked twice here.
+void FixCohesionHamaker::check_dem_step() {
+  if (check_mode_ == CheckMode::off || update->dt == checked_dt_ || atom->natoms == 0) return;
+  if (coupled_run()) {
+    checked_dt_ = update->dt;
+    if (comm->me == 0 && screen)
+      fprintf(screen, "%s: the DEM step against the van der Waals time scale at H0 is checked by "
+                      "fix coupling/pcdd (its keyword 'check')\n", kStyle);
+    return;
+  }
+  const TimeScale vdw = vdw_time_scale_at_h0(lmp, *this);
+  if (!vdw.available) return;  // every Hamaker constant 0: no attraction to resolve
+  checked_dt_ = update->dt;
+  compare_dem_step(vdw);
+}
+
+// The check line, then an ERROR beyond the stop limit (check error) or a WARNING beyond the
+// advised one, in fix coupling/pcdd's words (tests match them in both).
+void FixCohesionHamaker::compare_dem_step(const TimeScale& vdw) {
+  const double dt = update->dt, steps = vdw.value / dt;
+  const double advised = vdw.value / kVdwAdvisedStepsPerTimeScale;
+  const double stop = vdw.value / kVdwStopStepsPerTimeScale;
+  const std::string line = std::string(kStyle) + ": check van der Waals time scale at H0: t_vdW = " +
+                           g10(vdw.value) + " s (" + vdw.what + "); DEM step " + g6(dt) +
+                           " s = t_vdW/" + g6(steps) + " (advised <= t_vdW/" +
+                           g6(kVdwAdvisedStepsPerTimeScale) + " = " + g6(advised) +
+                           " s, stop limit t_vdW/" + g6(kVdwStopStepsPerTimeScale) + " = " +
+                           g6(stop) + " s)";
+  if (comm->me == 0) {
+    if (screen) fprintf(screen, "%s\n", line.c_str());
+    if (logfile) fprintf(logfile, "%s\n", line.c_str());
+  }
+  const std::string why = "omega dt > 2 with omega = pi/t_vdW: the snap-in under the attraction "
+                          "at H0 is not resolved";
+  if (steps < kVdwStopStepsPerTimeScale && check_mode_ == CheckMode::error)
+    fatal(error, std::string(kStyle) + ": the DEM step " + g6(dt) +
+                     " s exceeds the stop limit of the van der Waals time scale at H0, t_vdW/" +
+                     g6(kVdwStopStepsPerTimeScale) + " = " + g6(stop) + " s (t_vdW = " +
+                     g6(vdw.value) + " s, " + why + "); the largest safe DEM step is " +
+                     g6(stop) + " s (advised " + g6(advised) +
+                     " s): reduce the timestep, or use keyword 'check warn' to run anyway");
+  if (steps < kVdwAdvisedStepsPerTimeScale && comm->me == 0) {
+    std::string text = std::string(kStyle) + ": the DEM step " + g6(dt) +
+                       " s exceeds the advised limit of the van der Waals time scale at H0, "
+                       "t_vdW/" + g6(kVdwAdvisedStepsPerTimeScale) + " = " + g6(advised) +
+                       " s (t_vdW = " + g6(vdw.value) + " s is resolved by " + g6(steps) +
+                       " steps)";
+    if (steps < kVdwStopStepsPerTimeScale)
+      text += ", and its stop limit t_vdW/" + g6(kVdwStopStepsPerTimeScale) + " = " + g6(stop) +
+              " s (" + why + ")";
+    error->warning(FLERR, text.c_str());
+  }
+}
 
 void FixCohesionHamaker::grow_per_atom() {
   if (atom->nmax <= nmax_ && accumulated_ != nullptr) return;
@@ -305,6 +399,9 @@ void FixCohesionHamaker::pre_force(int) {
   grow_per_atom();  // keeps f_ID valid (all zero) for dumps even when there is no cohesion
   if (!any_pair_ && walls_.empty()) return;  // H_a = 0 everywhere: costs nothing
   const int nlocal = atom->nlocal;
+  // A NaN position gives NaN gaps, which every cut-off test lets through: NaN forces would
+  // spread silently. (A position is never NaN in a ghost only: ghosts copy local atoms.)
+  require_finite_positions(lmp, *this, "in the van der Waals forces");
   const int newton_pair = force->newton_pair;
   // Atom indices change only when the neighbour lists are rebuilt (exchange, sorting).
   bool rebuilt = neighbor->ago == 0 || nlocal != nlocal_at_build_;

@@ -1,6 +1,6 @@
 #pragma once
 // fix ID group cohesion/hamaker s_max S [h0 H] [wall xplane|yplane|zplane P A] [wall zcylinder R CX CY A]
-//     [wall mesh MESH_FIX_ID A]
+//     [wall mesh MESH_FIX_ID A] [check error|warn|off]
 //
 // Hamaker van der Waals cohesion (DESIGN §1.4) added on top of any stock `pair_style gran`
 // contact model; the force laws are pcdd::core's (pcdd/hamaker.hpp), this fix only finds the
@@ -9,6 +9,10 @@
 // particle–wall constants are given per wall; a mesh wall (fix mesh/surface) acts through the
 // nearest point of its triangles. Doc: liggghts-plugin/doc/fix_cohesion_hamaker.txt
 //
+// Checks (any run): the DEM step against the vdW time scale at H0 at setup (keyword 'check';
+// in a coupled run fix coupling/pcdd makes this check), non-finite positions at every step,
+// particles lost by LIGGGHTS (particle_state_checks.hpp).
+//
 // Outputs: per-atom array f_ID[1] = |F_vdW| on the particle, f_ID[2] = number of cohesive
 // partners (particles within s_max with A > 0); global scalar f_ID = total vdW energy.
 #include <string>
@@ -16,6 +20,7 @@
 #include <vector>
 
 #include "fix.h"
+#include "particle_state_checks.hpp"
 #include "pcdd/hamaker.hpp"
 
 namespace LAMMPS_NS {
@@ -24,6 +29,8 @@ class FixMeshSurface;
 }
 
 namespace pcdd::liggghts {
+
+struct TimeScale;
 
 class FixCohesionHamaker : public LAMMPS_NS::Fix {
  public:
@@ -35,6 +42,11 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   void setup(int vflag) override;
   void setup_pre_force(int vflag) override;
   void pre_force(int vflag) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
+  void post_run() override;
   double compute_scalar() override;
   int pack_reverse_comm(int n, int first, double* buf) override;
   void unpack_reverse_comm(int n, int* list, double* buf) override;
@@ -68,6 +80,9 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   void apply_mesh_walls();
   void grow_per_atom();
   void read_hamaker_constants();
+  void check_dem_step();
+  void compare_dem_step(const TimeScale& vdw);
+  bool coupled_run() const;  // a fix coupling/pcdd is defined: it checks the DEM step
 
   double h0_ = 0.4e-9;
   double s_max_ = -1.0;
@@ -76,6 +91,14 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   std::vector<HamakerParameters> pair_law_;  // (ntypes+1)^2, index itype*(ntypes+1)+jtype
   bool any_pair_ = false;                    // some A_ij > 0
   LAMMPS_NS::Pair* pair_ = nullptr;
+
+  // DEM step vs the vdW time scale at H0: error (default) stops beyond the stop limit, warn
+  // only warns, off does not check. Checked at the setup of each run whose step differs from
+  // the last checked one (runs before any particle exists are not checked).
+  enum class CheckMode { off, warn, error };
+  CheckMode check_mode_ = CheckMode::error;
+  double checked_dt_ = -1.0;
+  LostParticleCounter lost_;
 
   void touch(int i);
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "atom.h"
@@ -42,6 +44,16 @@ std::string keyword_of(const std::string& field) {
 }
 
 int axis_of(const std::string& word) { return word == "x" ? 0 : word == "y" ? 1 : word == "z" ? 2 : -1; }
+
+// Sensible ranges (doc: "Checks"). h in mean particle diameters of the group: below 1 the
+// support 3h reaches only touching neighbours and epsilon_i jumps with each of them; above 10
+// it averages over clusters (3h = 30 d) and costs ~(3h/d)^dim neighbours per particle; the
+// usual choice is 2.5 d (DESIGN §1.1). lambda: the kernel integrates to 1, so for a fill
+// that fills its box lambda is 1 within tens of percent (walls without mirrors, thin beds); a
+// factor 10 either way means that the kernel sums and the filling ratio do not describe the
+// same bed (units of h or thickness, a box much larger than the bed, keyword 'fill').
+constexpr double kHMinDiameters = 1.0, kHMaxDiameters = 10.0;
+constexpr double kLambdaMin = 0.1, kLambdaMax = 10.0;
 }  // namespace
 
 FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
@@ -59,9 +71,10 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
       options_.h = in.positive("h");
       h_given = true;
     } else if (kw == "every") {
-      nevery = static_cast<int>(in.positive_integer("every"));
+      nevery = static_cast<int>(in.positive_integer("every"));  // range of int: checked
     } else if (kw == "dim") {
-      const long d = in.integer("dim");
+      // Any long, so that e.g. 2^32 + 2 is refused by the 2-or-3 test below, not wrapped to 2.
+      const long d = in.integer("dim", std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
       if (d != 2 && d != 3) in.fail("keyword 'dim' must be 2 (quasi-2D slab) or 3, got " + std::to_string(d));
       options_.dim = static_cast<int>(d);
     } else if (kw == "normal") {
@@ -77,8 +90,12 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
         calibrate_ = true;
       } else {
         double value = 0.0;
-        if (!to_double(w.c_str(), value))
-          in.fail("keyword 'lambda' expects 'calibrate' or a number, got '" + w + "'");
+        if (!to_double(w.c_str(), value)) {
+          char* end = nullptr;
+          std::strtod(w.c_str(), &end);  // parses whole: nan, inf, 1e999 (not finite)
+          in.fail("keyword 'lambda' expects 'calibrate' or a " +
+                  std::string(*end == '\0' ? "finite " : "") + "number, got '" + w + "'");
+        }
         if (!(value > 0.0)) in.fail("keyword 'lambda' must be positive, got " + w);
         calibrate_ = false;
         lambda_ = value;
@@ -159,7 +176,13 @@ FixPorosityKernel::~FixPorosityKernel() {
 // pre_force, not end_of_step: on an evaluation step the values are ready before post_force,
 // where fix coupling/pcdd sends the particle state of a coupling step (no one-step lag), and
 // the positions are already those of the step (initial_integrate and ghost update are done).
-int FixPorosityKernel::setmask() { return PRE_FORCE; }
+// PRE_EXCHANGE, PRE_NEIGHBOR: the count of lost particles around LIGGGHTS' exchange.
+int FixPorosityKernel::setmask() { return PRE_FORCE | PRE_EXCHANGE | PRE_NEIGHBOR; }
+
+void FixPorosityKernel::setup_pre_exchange() { lost_.start_run(lmp); }
+void FixPorosityKernel::pre_exchange() { lost_.before_exchange(lmp); }
+void FixPorosityKernel::setup_pre_neighbor() { lost_.after_exchange(lmp, *this); }
+void FixPorosityKernel::pre_neighbor() { lost_.after_exchange(lmp, *this); }
 
 namespace {
 // Layout of the global restart record (doubles). Bump kRestartFormat when it changes.
@@ -266,6 +289,9 @@ bool FixPorosityKernel::ghosts_needed() const {
 }
 
 void FixPorosityKernel::init() {
+  // Positions read from a damaged restart or data file stop here, before LIGGGHTS bins them.
+  require_finite_positions(lmp, *this, "at the start of a run");
+  lost_.init(lmp, *this);
   if (domain->triclinic) fatal(error, "fix porosity/kernel: triclinic boxes are not supported");
   if (options_.dim == 2 && domain->periodicity[options_.slab_normal_axis])
     fatal(error, "fix porosity/kernel: with dim 2 the box must not be periodic along the slab "
@@ -346,14 +372,23 @@ void FixPorosityKernel::evaluate() {
   double** x = atom->x;
   const double* radius = atom->radius;
   const int* mask = atom->mask;
+  // The estimator refuses non-finite coordinates by throwing, which LIGGGHTS does not catch
+  // (std::terminate); name the particle instead, on every process (collective: a process
+  // may hold the bad particle only as a ghost, and its estimator would throw too).
+  require_finite_positions(lmp, *this, "in the kernel porosity");
 
   // Group all (every atom, LIGGGHTS' group 0): the estimator reads LIGGGHTS' own arrays in
   // place — positions (one block of nmax × 3), radii — locals first, then ghosts, as it
   // wants them. No copy.
   if (igroup == 0) {
     const std::size_t n_local = static_cast<std::size_t>(nlocal);
-    estimator_->solid_sums_from_radii(nall > 0 ? x[0] : nullptr, radius, n_local,
-                                      static_cast<std::size_t>(nall), sums_);
+    try {
+      estimator_->solid_sums_from_radii(nall > 0 ? x[0] : nullptr, radius, n_local,
+                                        static_cast<std::size_t>(nall), sums_);
+    } catch (const pcdd::InvalidArgument& e) {
+      // Not expected after the check above; still an ERROR rather than std::terminate.
+      fatal_one(lmp, "fix porosity/kernel: " + std::string(e.what()));
+    }
     store_porosity(n_local, false);
     return;
   }
@@ -379,7 +414,11 @@ void FixPorosityKernel::evaluate() {
   xyz_.resize(3 * n_total);
   diameters_.resize(n_total);
   local_index_.resize(n_eval);
-  estimator_->solid_sums(xyz_.data(), diameters_.data(), n_eval, n_total, sums_);
+  try {
+    estimator_->solid_sums(xyz_.data(), diameters_.data(), n_eval, n_total, sums_);
+  } catch (const pcdd::InvalidArgument& e) {
+    fatal_one(lmp, "fix porosity/kernel: " + std::string(e.what()));
+  }
   store_porosity(n_eval, true);
 }
 
@@ -411,6 +450,7 @@ void FixPorosityKernel::store_porosity(std::size_t n_eval, bool gathered) {
     }
   }
 
+  if (!ranges_checked_) warn_if_out_of_range();
   estimator_->porosity_from_sums(sums_, lambda_, result_);
   if (gathered) {
     for (std::size_t k = 0; k < n_eval; ++k) porosity_[local_index_[k]] = result_.porosity[k];
@@ -443,7 +483,47 @@ void FixPorosityKernel::store_porosity(std::size_t n_eval, bool gathered) {
   }
 }
 
+// Collective. Once there are particles in the group (λ is known by then: calibrated, given, or
+// restored): a WARNING for each of h and λ outside its sensible range (kHMinDiameters ...).
+void FixPorosityKernel::warn_if_out_of_range() {
+  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      local[0] += 2.0 * atom->radius[i];
+      local[1] += 1.0;
+    }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (global[1] == 0.0) return;
+  ranges_checked_ = true;
+  if (comm->me != 0) return;
+  const double d_mean = global[0] / global[1];
+  const double h_in_d = options_.h / d_mean;
+  if (!(h_in_d >= kHMinDiameters && h_in_d <= kHMaxDiameters))
+    error->warning(FLERR, ("fix porosity/kernel: keyword 'h' = " + fmt(options_.h) + " is " +
+                           fmt(h_in_d) + " mean particle diameters (" + fmt(d_mean) + " over " +
+                           fmt(global[1]) + " particles of the group), outside the sensible "
+                           "range " + fmt(kHMinDiameters) + " to " + fmt(kHMaxDiameters) +
+                           " diameters (usual: 2.5): " +
+                           (h_in_d < kHMinDiameters
+                                ? "the kernel support 3h reaches only touching neighbours"
+                                : "the kernel averages over clusters and costs (3h/d)^dim "
+                                  "neighbours per particle") +
+                           "; check its units")
+                              .c_str());
+  if (!(lambda_ >= kLambdaMin && lambda_ <= kLambdaMax))  // also a NaN from a damaged restart
+    error->warning(FLERR, ("fix porosity/kernel: lambda = " + fmt(lambda_) + " (" +
+                           (!calibrate_ ? "keyword 'lambda'" : "calibrated or restored") +
+                           ") is outside the sensible range " + fmt(kLambdaMin) + " to " +
+                           fmt(kLambdaMax) +
+                           ": lambda is about 1 where the particles fill their box; far from 1 "
+                           "the kernel sums and the filling ratio do not describe the same bed "
+                           "(units of h or thickness, a box much larger than the bed, keyword "
+                           "'fill')")
+                              .c_str());
+}
+
 void FixPorosityKernel::post_run() {
+  lost_.end_run(lmp, *this);
   if (comm->me != 0) return;
   const std::string line = "fix porosity/kernel: " + std::to_string(evaluations_) +
                            " evaluations, lambda = " + fmt(lambda_) + ", " +

@@ -16,11 +16,15 @@
 // ε_i are written by write_restart and restored when a fix of the same ID and style is defined
 // after read_restart: a resumed run is neither recalibrated nor re-evaluated off the steps the
 // uninterrupted run evaluates at, so it has bitwise the uninterrupted run's ε_i (serial).
+// Checks (any run): h against the group's mean diameter and λ against [0.1, 10] once there
+// are particles (WARNINGs), non-finite positions at each evaluation (ERROR naming the
+// particle), particles lost by LIGGGHTS (particle_state_checks.hpp).
 // Doc: liggghts-plugin/doc/fix_porosity_kernel.txt
 #include <memory>
 #include <vector>
 
 #include "fix.h"
+#include "particle_state_checks.hpp"
 #include "pcdd/porosity_estimator.hpp"
 
 namespace pcdd::liggghts {
@@ -34,6 +38,10 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   void init() override;
   void setup_pre_force(int vflag) override;
   void pre_force(int vflag) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void post_run() override;
   double compute_vector(int i) override;
   double extend_cut_ghost() override;
@@ -61,6 +69,7 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   void check_ghost_cutoff() const;
   bool ghosts_needed() const;  // some direction has ghost atoms (MPI neighbours, periodicity)
   double filling_ratio_from_box() const;
+  void warn_if_out_of_range();  // h vs the mean diameter, λ; once, at the first evaluation with particles
   PorosityOptions options_;
   std::vector<PendingWall> walls_;
   std::unique_ptr<KernelPorosityEstimator> estimator_;
@@ -80,6 +89,8 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   bool values_current_ = false;
   long last_eval_step_ = -1;  // update->ntimestep of the last evaluation, -1: none
   bool warned_clamp_ = false;
+  bool ranges_checked_ = false;
+  LostParticleCounter lost_;
 
   std::vector<double> xyz_, diameters_, sums_;  // xyz_, diameters_: a group other than all
   std::vector<int> local_index_;

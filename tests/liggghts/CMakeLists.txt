@@ -61,4 +61,20 @@ pcdd_liggghts_test(porosity_restart_keeps_lambda
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity_restart.py ${_pcdd} ${_inputs}
   ${_work}/porosity_restart)
 
+# Checks of fix cohesion/hamaker and fix porosity/kernel in DEM-only runs (issue 13): the DEM
+# step vs the vdW time scale at H0, lost particles, non-finite positions, h and lambda ranges;
+# each against a number the script computes from the formula (check_run_checks.py).
+foreach(mode vdw_ok vdw_advised vdw_stop vdw_stop_warn vdw_stop_off vdw_heavy_A lost
+             lost_none_insert nan_cohesion nan_porosity h_small h_large lambda_given ranges_ok)
+  pcdd_liggghts_test(run_checks.${mode}
+    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_checks.py ${mode} ${_pcdd} ${_inputs}
+    ${_work}/run_checks)
+endforeach()
+foreach(mode lost_np2 nan_cohesion_np2 nan_porosity_np2)
+  pcdd_liggghts_test(run_checks.${mode}
+    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_run_checks.py ${mode} ${_pcdd} ${_inputs}
+    ${_work}/run_checks)
+  set_tests_properties(liggghts.run_checks.${mode} PROPERTIES PROCESSORS 2)
+endforeach()
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cases.cmake)

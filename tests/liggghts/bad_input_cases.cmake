@@ -34,6 +34,13 @@ pcdd_bad_input(cohesion.wall_cylinder_axis_not_a_number "${_coh} s_max 1e-6 wall
 pcdd_bad_input(cohesion.hamakerConstant_missing "${_coh} s_max 1e-6" "hamakerConstant" "pre=print no-hamaker-property")
 pcdd_bad_input(cohesion.hamakerConstant_negative "${_coh} s_max 1e-6" "hamakerConstant for types 1 1 must be >= 0"
   "pre=fix hA all property/global hamakerConstant peratomtypepair 1 -1e-20")
+# Non-finite reals (strtod reads nan, inf, and 1e999 as inf) name the keyword.
+pcdd_bad_input(cohesion.s_max_nan "${_coh} s_max nan" "keyword 's_max' expects a finite number, got 'nan'")
+pcdd_bad_input(cohesion.h0_inf "${_coh} s_max 1e-6 h0 inf" "keyword 'h0' expects a finite number, got 'inf'")
+pcdd_bad_input(cohesion.wall_position_overflow "${_coh} s_max 1e-6 wall xplane 1e999 1e-20" "keyword 'wall xplane position' expects a finite number, got '1e999'")
+pcdd_bad_input(cohesion.wall_hamaker_nan "${_coh} s_max 1e-6 wall xplane 0.0 -nan" "keyword 'wall xplane hamaker constant' expects a finite number, got '-nan'")
+pcdd_bad_input(cohesion.check_misspelled "${_coh} s_max 1e-6 check strict" "keyword 'check' must be 'error', 'warn' or 'off', got 'strict'")
+pcdd_bad_input(cohesion.check_no_value "${_coh} s_max 1e-6 check" "keyword 'check' needs a value")
 pcdd_bad_input(cohesion.skin_below_s_max "${_coh} s_max 1e-5" "neighbour skin (5e-06) must be larger than keyword 's_max' (1e-05)")
 
 set(_por "fix eps all porosity/kernel")
@@ -46,6 +53,19 @@ pcdd_bad_input(porosity.h_misspelled "${_por} ${_ok2d} smoothing 1.35e-4" "unkno
 pcdd_bad_input(porosity.every_zero "${_por} h 1.35e-4 ${_ok2d} every 0" "keyword 'every' must be a positive integer")
 pcdd_bad_input(porosity.every_not_an_integer "${_por} h 1.35e-4 ${_ok2d} every 2.5" "keyword 'every' expects an integer")
 pcdd_bad_input(porosity.every_no_value "${_por} h 1.35e-4 ${_ok2d} every" "keyword 'every' needs a value")
+# Integer keywords: the range of int (LIGGGHTS' Fix::nevery), never a wrap-around: 2^32 would
+# be 0 (a division by zero in step % every), 3000000000 negative; 3e9 is not an integer.
+pcdd_bad_input(porosity.every_2_pow_32 "${_por} h 1.35e-4 ${_ok2d} every 4294967296" "keyword 'every' must be a positive integer (from 1 to 2147483647), got 4294967296")
+pcdd_bad_input(porosity.every_3000000000 "${_por} h 1.35e-4 ${_ok2d} every 3000000000" "keyword 'every' must be a positive integer (from 1 to 2147483647), got 3000000000")
+pcdd_bad_input(porosity.every_3e9 "${_por} h 1.35e-4 ${_ok2d} every 3e9" "keyword 'every' expects an integer from 1 to 2147483647, got '3e9'")
+pcdd_bad_input(porosity.every_negative "${_por} h 1.35e-4 ${_ok2d} every -8" "keyword 'every' must be a positive integer (from 1 to 2147483647), got -8")
+pcdd_bad_input(porosity.every_beyond_long "${_por} h 1.35e-4 ${_ok2d} every 99999999999999999999" "keyword 'every' expects an integer from 1 to 2147483647")
+pcdd_bad_input(porosity.dim_2_pow_32_plus_2 "${_por} h 1.35e-4 ${_ok2d} dim 4294967298" "keyword 'dim' must be 2 (quasi-2D slab) or 3, got 4294967298")
+pcdd_bad_input(porosity.h_nan "${_por} ${_ok2d} h nan" "keyword 'h' expects a finite number, got 'nan'")
+pcdd_bad_input(porosity.h_inf "${_por} ${_ok2d} h inf" "keyword 'h' expects a finite number, got 'inf'")
+pcdd_bad_input(porosity.thickness_overflow "${_por} h 1.35e-4 dim 2 normal z thickness 1e999" "keyword 'thickness' expects a finite number, got '1e999'")
+pcdd_bad_input(porosity.lambda_nan "${_por} h 1.35e-4 ${_ok2d} lambda nan" "keyword 'lambda' expects 'calibrate' or a finite number, got 'nan'")
+pcdd_bad_input(porosity.fill_inf "${_por} h 1.35e-4 ${_ok2d} fill inf" "keyword 'fill' expects a finite number, got 'inf'")
 pcdd_bad_input(porosity.dim_out_of_range "${_por} h 1.35e-4 dim 4" "keyword 'dim' must be 2 (quasi-2D slab) or 3")
 pcdd_bad_input(porosity.dim_not_an_integer "${_por} h 1.35e-4 dim two" "keyword 'dim' expects an integer")
 pcdd_bad_input(porosity.normal_misspelled "${_por} h 1.35e-4 dim 2 normal w thickness 54e-6" "keyword 'normal' expects x, y or z, got 'w'")

@@ -55,7 +55,10 @@ def main():
         s0, v0 = (9.1e-6, 1e-4) if outside else (1.5e-6, 0.0)
         if outside:
             common["skin"] = 3e-6
-        lr.run(exe, script, workdir, dict(common, s0=s0, v0=v0, damp=0.0, dt=2e-7,
+        # dt = 2e-7 s is beyond fix cohesion/hamaker's stop limit t_vdW/(pi/2) at A = 1e-19 J
+        # (1.5e-7 s): the snap-in at H0 is not resolved, but the speeds checked here are at gaps
+        # of 20 nm and more, where the force is soft. So the check only warns.
+        lr.run(exe, script, workdir, dict(common, s0=s0, v0=v0, damp=0.0, dt=2e-7, vdwcheck="warn",
                                           nsteps=(900000 if outside else 400000), every=10))
         header, rows = lr.thermo_table(os.path.join(workdir, "log.liggghts"))
         gap_col, v_col = header.index("gap"), header.index("vrel")

@@ -19,7 +19,7 @@ def thermo(path):
 
 
 runs = {"no cohesion (A = 0)": thermo("log.nocohesion"), "cohesion (A = 1e-20 J)": thermo("log.cohesive")}
-dt = 5e-7
+dt = 4e-7
 print(f"{'time [ms]':>10} | " + " | ".join(f"{k:^40}" for k in runs))
 print(f"{'':>10} | " + " | ".join(f"{'contacts/particle':>17} {'isolated':>8} {'KE [J]':>12}" for _ in runs))
 for rows in zip(*runs.values()):
