@@ -503,7 +503,62 @@ void FixCouplingPcdd::half_step(const std::vector<double>& force, std::vector<do
   }
 }
 
+void FixCouplingPcdd::both_halves_step() {
+  // Both halves of a DEM step inside one coupling step (no exchange between them: 2n − 1 of
+  // every 2n post_force calls), in one pass over the particles: per particle the same
+  // arithmetic in the same order as drag_step's two passes (bitwise the same v, f and
+  // impulses); the right halves' impulses are added to the run's total after all left ones,
+  // as there.
+  const double h = 0.5 * update->dt;
+  const int nlocal = atom->nlocal;
+  const int* mask = atom->mask;
+  const double* radius = atom->radius;
+  double** v = atom->v;
+  double** f = atom->f;
+  std::vector<double>& right = v_left_;  // scratch: the right halves' impulses
+  right.assign(3 * static_cast<std::size_t>(nlocal), 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = particle_mass(i);
+    const double d = 2.0 * radius[i];
+    const double vp = kPi * d * d * d / 6.0;
+    double* row = data_[i];
+    const double beta = row[kBeta];
+    if (!(row[kPhiBeta] == beta && row[kPhiMass] == m && row[kPhiDt] == h)) {
+      row[kPhi] = analytic_drag_factor(beta, m, h);
+      row[kPhiBeta] = beta;
+      row[kPhiMass] = m;
+      row[kPhiDt] = h;
+    }
+    const double phi = row[kPhi];
+    for (int k = 0; k < 3; ++k) {
+      const double v_start = v[i][k];
+      const double f_other = f[i][k] - vp * row[kGx + k];
+      const DragStep left = analytic_drag_step(v_start, row[kUx + k], beta, f_other, m, h, phi);
+      row[kIx + k] += left.drag_impulse;
+      total_impulse_[k] += left.drag_impulse;
+      const DragStep r = analytic_drag_step(left.velocity, row[kUx + k], beta, f_other, m, h, phi);
+      row[kIx + k] += r.drag_impulse;
+      right[3 * i + k] = r.drag_impulse;
+      f[i][k] = m * (left.velocity - v_start) / h;
+      row[kVx + k] = left.velocity;
+      row[kFx + k] = m * (r.velocity - left.velocity) / h;
+    }
+    row[kPending] = kVelocityAndForce;
+  }
+  for (int i = 0; i < nlocal; ++i)
+    if (mask[i] & groupbit)
+      for (int k = 0; k < 3; ++k) total_impulse_[k] += right[3 * i + k];
+  halves_done_ += 2;
+}
+
 void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
+  // Most steps: both halves in the open coupling step, one pass (no momentum to send after
+  // the left half, no gas data to fetch before the right one).
+  if (left_half && right_half && have_interval_ && halves_done_ + 1 != 2 * steps_per_coupling_) {
+    both_halves_step();
+    return;
+  }
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
   double** v = atom->v;

@@ -92,6 +92,7 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // torque replace the ones LIGGGHTS' setup computed, for the particles whose state is unchanged.
   void use_stored_forces();
   void drag_step(bool left_half, bool right_half);
+  void both_halves_step();  // drag_step's two halves in one pass, inside a coupling step
   void half_step(const std::vector<double>& force, std::vector<double>& velocity);
   void exchange_state(const std::vector<double>& velocity);
   void send_momentum();
