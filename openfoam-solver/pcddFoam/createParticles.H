@@ -126,6 +126,10 @@ bool concurrentScheme = false;
 pcddFoam::particleMeshCoupling coupling(mesh, pcddProperties);
 pcddFoam::dragModel drag(pcddProperties);
 
+if (socketSource || inProcessSource)
+{
+    #include "courantCheck.H"
+}
 if (socketSource)
 {
     #include "createSocketSource.H"

@@ -1,0 +1,136 @@
+#!/usr/bin/env python3
+"""Renders doc/stability.md from the results JSON files of stability_matrix.py.
+
+usage: render_table.py RESULTS_DIR OUTPUT.md
+
+Every row comes from a results file (RESULTS_DIR/GROUP.json); the text around the tables says
+what the groups test and how. Exit status 1 if a group's file is missing."""
+import json
+import os
+import sys
+
+GROUPS = [
+    ("contact", "Contact stiffness at a fixed DEM step",
+     "Head-on collision of two 54 um spheres (0.05 m/s each, restitution 0.5 from the damping "
+     "formula, no gravity), coupled to uniform_gas_peer (riser gas at rest), DEM step 1e-7 s, "
+     "kn from 10 to 1e7 N/m. fix coupling/pcdd's start-up check compares the step with the "
+     "contact time t_c (advised t_c/20, stop limit t_c/5). Beyond the stop limit the case is run "
+     "twice: with 'check error' (the expectation: a stop) and with the default 'check warn' "
+     "(what a user gets; in the outcome column)."),
+    ("timestep", "DEM step against the contact time",
+     "The same collision at kn 10 N/m (t_c = 6.3 us) with DEM steps from t_c/50 to t_c/1.4 "
+     "(velocity Verlet's bound for the undamped spring is t_c/1.57)."),
+    ("size", "Particle size at the riser's gas",
+     "One sphere settling from rest (rho_p 930, riser gas, hydrostatic pressure gradient), "
+     "coupled to uniform_gas_peer, DEM step 1e-5 s, coupling interval 1e-3 s: tau_p from 7.6e-5 s "
+     "(the interval is 13 tau_p, the DEM step 0.13 tau_p) to 0.76 s. Checked against an RK4 "
+     "solution of the Schiller-Naumann particle equation written in the script, and the terminal "
+     "velocity (its root) where the run lasts > 20 tau_p."),
+    ("drag", "Drag laws: porosity towards packing and towards 1, zero slip",
+     "beta of every law of pcdd::core at porosities 0.2 (the gas side's alphaMin clamp), 0.36 "
+     "(the kernel porosity floor), 0.5, just below and at 0.8 (Gidaspow's switch), 0.994 (a lone "
+     "particle's kernel porosity), 1, and slips 0 to 30 m/s (d 54 um, riser gas), against each "
+     "law's formula written in the script (Koch-Hill and Beetstra at zero slip only); then two "
+     "coupled runs per law with uniform_gas_peer: a particle at the gas velocity (zero slip, no "
+     "gravity) stays there; at cell porosity 0.36 a particle at rest relaxes towards a 0.1 m/s gas "
+     "as 0.1 (1 - exp(-dt beta/m)). The outcome column gives each law's limits."),
+    ("porosity", "Kernel porosity towards packing and towards 1",
+     "fix porosity/kernel (3D, h 2.5 d, lambda given) feeding PCDD drag through fix coupling/pcdd "
+     "and uniform_gas_peer (porosity_source kernel), gas at 0.1 m/s, particles at rest, no "
+     "gravity: every particle's epsilon_i against the kernel sum computed in the script, and its "
+     "velocity after one coupling interval against the PCDD formula at that epsilon_i."),
+    ("hamaker", "Hamaker constant up to 1e-18 J (Bond number ~1e4)",
+     "Three touching 54 um spheres (gap H0, small velocities), fix cohesion/hamaker (H0 0.4 nm, "
+     "s_max 1 um), kn 10 N/m, restitution 0.5, gravity, DEM only. fix cohesion/hamaker checks "
+     "the step against t_vdW = pi sqrt(m_eff/k_vdW), k_vdW = 2 A R_eff/(6 H0^3) (advised "
+     "t_vdW/pi, stop limit t_vdW/(pi/2), default 'check error'). Energy: kinetic energy in the "
+     "centre-of-mass frame + van der Waals energy (the fix's scalar) + the contact springs' "
+     "1/2 kn delta^2 never rises (damping only takes energy)."),
+    ("overlap", "Initial overlaps",
+     "Two 54 um spheres at rest, overlapping by 1-50 % of d, kn 10 N/m, restitution 0.5, "
+     "dt = t_c/50, no gravity, DEM only: kinetic energy never above the spring energy stored "
+     "at the start, momentum 0, separation speed against the closed-form damped spring."),
+    ("inlet", "Inlet velocity and the gas Courant number",
+     "pcddFoam (socket source) on a 2 x 2 x 10 mm column of 0.5 mm cells, slip walls, coupling "
+     "interval 5e-5 s (fixed), inlet 0.1-30 m/s (Co = U dt/dx from 0.01 to 3), one 54 um particle "
+     "from pcdd-liggghts. pcddFoam's start-up check (openfoam-solver/pcddFoam/courantCheck.H) "
+     "stops a coupled run whose Courant number exceeds maxCourant (default 1) before the coupling "
+     "starts. Running cases start in plug flow and the particle is compared with an RK4 solution "
+     "in a uniform gas at the inlet velocity; stopping ones blow the inlet into gas at rest, "
+     "where OpenFOAM's cell Courant number is only half of U dt/dx."),
+    ("misc", "Size ratio, gravity off, particles leaving",
+     "A 20 um sphere hitting a 200 um one (1 : 10); a particle launched into gas at rest without "
+     "gravity (RK4); particles leaving the DEM box through a fixed boundary (counted and reported "
+     "by the first pcdd fix)."),
+]
+
+
+def cell(text):
+    return " ".join(str(text).split()).replace("|", "\\|")
+
+
+def main():
+    results, out = sys.argv[1], sys.argv[2]
+    data = {}
+    missing = []
+    for g, _, _ in GROUPS:
+        path = os.path.join(results, g + ".json")
+        if not os.path.exists(path):
+            missing.append(g)
+            continue
+        with open(path) as f:
+            data[g] = json.load(f)
+    lines = [
+        "# Stability matrix",
+        "",
+        "Generated by `tests/stability/render_table.py` from the results of "
+        "`tests/stability/stability_matrix.py` (ctest `-L stability`, one test per group "
+        "below); do not edit by hand. Regenerate:",
+        "",
+        "```sh",
+        "ctest --test-dir build -L stability",
+        "/usr/bin/python3 tests/stability/render_table.py build/tests/stability/results doc/stability.md",
+        "```",
+        "",
+        "Each case expects one of two outcomes:",
+        "",
+        "* **runs** — the run ends normally, with energy bounded (kinetic energy never above the "
+        "initial energy + the work of gravity, + what contact springs or van der Waals wells hold), "
+        "momentum conserved where it must be (a collision without gravity: to round-off), drag "
+        "finite, and velocities equal to closed-form or RK4 solutions written in the script;",
+        "* **stops** — the run stops at its start (no time step integrated) with an error that "
+        "names the limit, the value (compared with the formula in the script) and the largest "
+        "safe setting.",
+        "",
+        "The outcome column starts with the class observed (`runs`, `stops`, or `fails`: neither "
+        "as expected); `pass` says whether the outcome and all the checks (listed in the results "
+        "JSON) agree with the expectation. 'With the default' is the same case run with the "
+        "default setting where that default does not stop.",
+        "",
+    ]
+    total = sum(len(d["cases"]) for d in data.values())
+    passed = sum(1 for d in data.values() for c in d["cases"] if c["passed"])
+    seconds = sum(d["seconds"] for d in data.values())
+    lines += [f"{passed} of {total} cases as expected; {seconds:.0f} s of run time in all "
+              f"(sum over the groups)." + (f" Missing groups: {', '.join(missing)}." if missing else ""), ""]
+    for g, title, text in GROUPS:
+        if g not in data:
+            continue
+        d = data[g]
+        lines += [f"## {title} (`stability.{g}`, {d['seconds']:.1f} s)", "", text, "",
+                  "| case | parameters | expected | outcome | message | pass |",
+                  "|---|---|---|---|---|---|"]
+        for c in d["cases"]:
+            outcome = c["outcome"]
+            if c.get("default"):
+                outcome += f"; with the default 'check warn': {c['default']}"
+            lines.append(f"| {cell(c['case'])} | {cell(c['parameters'])} | {cell(c['expected'])} | "
+                         f"{cell(outcome)} | {cell(c['message'])} | {'yes' if c['passed'] else 'NO'} |")
+        lines.append("")
+    with open(out, "w") as f:
+        f.write("\n".join(lines).rstrip("\n") + "\n")
+    sys.exit(1 if missing else 0)
+
+
+if __name__ == "__main__":
+    main()
