@@ -79,7 +79,7 @@ def main():
     # The move-collide sub-step: v1912 estimates a Hertz contact time and divides it by
     # collisionResolutionSteps N: dt = 5.429675 R (rho / (E* sqrt(U)))^0.4 / N, pair R = d/4,
     # U = 2 max|u_p| (the largest particle speed, doubled).
-    for n in (220,):
+    for n in (225,):
         for u in (0.1, 0.3, 1.0):
             dt = 5.429675 * r_pair * (RHO / (e_star * math.sqrt(2 * u))) ** 0.4 / n
             print(f"  N = {n}: max particle speed {u:g} m/s -> sub-step {dt:.3g} s, "

@@ -5,6 +5,8 @@ coupled riser (tutorials/microRiser/Allrun: pcddFoam + pcdd-liggghts over TCP), 
 one invocation, for the same simulated time:
 
   dpm      DPMFoam, gas step 2e-6 s, move-collide sub-cycles from pairCollision
+  dpmgas   the same DPMFoam case with the cloud inactive (kinematicCloudProperties solution
+           active false): its gas solve alone, to split the dpm run's time (not compared)
   paper    the project's riser, Allrun --paper: coupling interval = gas step 2e-6 s (DESIGN 1.5)
   default  the project's riser, Allrun: its default coupling interval 2e-5 s
 
@@ -25,7 +27,7 @@ sanity (parcels left in the domain, positions inside it, largest overlap, larges
 gas) is checked from its last write and log; the same particle figures of the project's run from
 its last particle dump.
 
-usage: run_bench.py WORKDIR [--time 0.001] [--repeat 3] [--only dpm,paper,default]
+usage: run_bench.py WORKDIR [--time 0.001] [--repeat 3] [--only dpm,dpmgas,paper,default]
                             [--build build] [--collision-steps N]
 --build: the project's build folder (Allrun's PCDD_BUILD_DIR; default <repo>/build).
 --collision-steps: override collisionResolutionSteps of the DPMFoam case (default: the case's).
@@ -51,6 +53,7 @@ WIDTH, HEIGHT, D = 2.5e-3, 40e-3, 54e-6
 N_PARTICLES = 8230
 RUNS = {
     "dpm": "stock DPMFoam (pairCollision), gas step 2e-6 s",
+    "dpmgas": "stock DPMFoam, the cloud switched off (the gas solve alone)",
     "paper": "pcdd coupled riser, coupling interval 2e-6 s (Allrun --paper)",
     "default": "pcdd coupled riser, coupling interval 2e-5 s (Allrun, default)",
 }
@@ -91,7 +94,7 @@ def set_entry(path, key, value):
     open(path, "w").write(new)
 
 
-def dpm_case(work, name, fill, t_end, collision_steps):
+def dpm_case(work, name, fill, t_end, collision_steps, gas_only=False):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(CASE, case)
@@ -103,9 +106,11 @@ def dpm_case(work, name, fill, t_end, collision_steps):
     nsteps = round(t_end / DT_GAS)
     set_entry(control, "endTime", repr(nsteps * DT_GAS))
     set_entry(control, "writeInterval", str(nsteps))  # one write, at the end
+    props = os.path.join(case, "constant", "kinematicCloudProperties")
     if collision_steps:
-        set_entry(os.path.join(case, "constant", "kinematicCloudProperties"), "collisionResolutionSteps",
-                  str(collision_steps))
+        set_entry(props, "collisionResolutionSteps", str(collision_steps))
+    if gas_only:
+        set_entry(props, "active", "false")
     r = subprocess.run(["blockMesh"], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     open(os.path.join(case, "log.blockMesh"), "w").write(r.stdout)
     if r.returncode != 0:
@@ -152,12 +157,24 @@ def particle_sanity(pos, vel):
                 vmax=max(speeds), vy_mean=statistics.fmean(v for _, v in vel))
 
 
-def dpm_sanity(case, t_end):
-    log = open(os.path.join(case, "log.DPMFoam"), errors="replace").read()
+def last_time(case):
     times = [d for d in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", d) and d != "0"]
     if not times:
-        raise SystemExit(f"{case}: DPMFoam wrote no time folder")
-    last = max(times, key=float)
+        raise SystemExit(f"{case}: no time folder written")
+    return max(times, key=float)
+
+
+def gas_columns(path):
+    """Mean gas v_y of each of the 10 cell columns across the width (blockMesh order: x fastest)."""
+    u = foam_list(path, "vector")
+    if len(u) != 1600:
+        raise SystemExit(f"{path}: {len(u)} cells, not 10 x 160")
+    return [statistics.fmean(u[j * 10 + i][1] for j in range(160)) for i in range(10)]
+
+
+def dpm_sanity(case, t_end):
+    log = open(os.path.join(case, "log.DPMFoam"), errors="replace").read()
+    last = last_time(case)
     if abs(float(last) - t_end) > 1e-9:
         raise SystemExit(f"{case}: the last time written is {last}, not {t_end}")
     lag = os.path.join(case, last, "lagrangian", "kinematicCloud")
@@ -174,12 +191,20 @@ def dpm_sanity(case, t_end):
     ug = foam_list(os.path.join(case, last, "U.air"), "vector")
     s["gas_umax"] = max(math.sqrt(sum(c * c for c in u)) for u in ug)
     s["alpha_min"] = min(foam_list(os.path.join(case, last, "alpha.air"), "scalar"))
+    s["gas_columns"] = gas_columns(os.path.join(case, last, "U.air"))
     piter = [int(v) for v in re.findall(r"Solving for p,.*No Iterations (\d+)", log)]
     s["p_iter_per_step"] = sum(piter) / nsteps
     bad = [k for k in ("vmax", "gas_umax") if not math.isfinite(s[k]) or s[k] > 20.0]
     if bad or s["inside"] != s["n"] or s["n"] != s["parcels_log"] or s["overlap"] > 0.2:
         raise SystemExit(f"{case}: the DPMFoam run is not sane: {s}")
     return s
+
+
+def gas_sanity(case):
+    last = last_time(case)
+    ug = foam_list(os.path.join(case, last, "U.air"), "vector")
+    return dict(gas_time=float(last), gas_umax=max(math.sqrt(sum(c * c for c in u)) for u in ug),
+                gas_columns=gas_columns(os.path.join(case, last, "U.air")))
 
 
 def pcdd_sanity(case):
@@ -196,6 +221,9 @@ def pcdd_sanity(case):
             and not line.startswith("#")]
     s["escaped_outlet"] = sum(int(float(r[1])) for r in flux)
     s["step"] = dumps[-1][0]
+    last = last_time(case)
+    s["gas_time"] = float(last)
+    s["gas_columns"] = gas_columns(os.path.join(case, last, "U"))
     return s
 
 
@@ -223,7 +251,7 @@ def main():
     p.add_argument("workdir")
     p.add_argument("--time", type=float, default=0.001)
     p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--only", default="dpm,paper,default")
+    p.add_argument("--only", default="dpm,dpmgas,paper,default")
     p.add_argument("--build", default=os.path.join(REPO, "build"))
     p.add_argument("--collision-steps", type=int, default=0)
     a = p.parse_args()
@@ -253,12 +281,12 @@ def main():
     results = {k: [] for k in keys}
     for rep in range(a.repeat):
         for k in keys:
-            if k == "dpm":
-                case = dpm_case(work, f"dpm_{rep}", fill, t_end, a.collision_steps)
+            if k in ("dpm", "dpmgas"):
+                case = dpm_case(work, f"{k}_{rep}", fill, t_end, a.collision_steps, gas_only=k == "dpmgas")
                 rc, wall, cpu = run_timed(["DPMFoam"], case, os.path.join(case, "log.DPMFoam"))
                 if rc != 0:
                     raise SystemExit(f"DPMFoam exited with {rc}: {case}/log.DPMFoam")
-                r = dict(wall=wall, cpu=cpu, sanity=dpm_sanity(case, t_end))
+                r = dict(wall=wall, cpu=cpu, sanity=dpm_sanity(case, t_end) if k == "dpm" else gas_sanity(case))
             else:
                 r = run_pcdd(work, f"{k}_{rep}", t_end, k == "paper", a.build)
                 if open(r["data"]).read() != open(data).read():
@@ -266,7 +294,8 @@ def main():
             results[k].append(r)
             print(f"rep {rep} {k}: wall {r['wall']:.2f} s, CPU {r['cpu']:.2f} s"
                   + (f" (Allrun wall {r['allrun_wall']:.2f} s, CPU {r['allrun_cpu']:.2f} s)" if "allrun_wall" in r else "")
-                  + f"; {r['sanity']}", flush=True)
+                  + "; " + ", ".join(f"{n} {v:.4g}" for n, v in r["sanity"].items() if not isinstance(v, list)),
+                  flush=True)
     uptime1 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
 
     def med(k, f):
@@ -284,14 +313,14 @@ def main():
              "|---|---|---|---|"]
     for k in keys:
         extra = ""
-        if k != "dpm":
+        if k not in ("dpm", "dpmgas"):
             extra = f"{per_s(med(k, 'allrun_wall'))} / {per_s(med(k, 'allrun_cpu'))}"
         lines.append(f"| {k}: {RUNS[k]} | {per_s(med(k, 'wall'))} | {per_s(med(k, 'cpu'))} | {extra} |")
     if "dpm" in keys:
         lines += ["", "| DPMFoam / pcdd (medians) | wall | CPU | wall, whole Allrun | CPU, whole Allrun |",
                   "|---|---|---|---|---|"]
         for k in keys:
-            if k == "dpm":
+            if k in ("dpm", "dpmgas"):
                 continue
             lines.append(f"| DPMFoam / {k} | {med('dpm', 'wall')[0] / med(k, 'wall')[0]:.1f}× | "
                          f"{med('dpm', 'cpu')[0] / med(k, 'cpu')[0]:.1f}× | "
@@ -302,9 +331,17 @@ def main():
               "| run | particles | inside the slab | left at the outlet | largest pair overlap / d | "
               "largest wall overlap / d | max particle speed [m/s] | mean v_y [m/s] |", "|---|---|---|---|---|---|---|---|"]
     for k in keys:
+        if k == "dpmgas":
+            continue
         s = results[k][-1]["sanity"]
         lines.append(f"| {k} | {s['n']} | {s['inside']} | {s['escaped_outlet']} | {s['overlap']:.4f} | "
                      f"{s['wall_overlap']:.4f} | {s['vmax']:.3f} | {s['vy_mean']:.4f} |")
+    lines += ["", "Gas v_y [m/s] at the last gas write, mean of each cell column across the width (wall to wall; "
+              "inlet 1.7 m/s):", "",
+              "| run | t [s] | " + " | ".join(str(i) for i in range(10)) + " |", "|---|---|" + "---|" * 10]
+    for k in keys:
+        s = results[k][-1]["sanity"]
+        lines.append(f"| {k} | {s.get('gas_time', t_end):g} | " + " | ".join(f"{v:.2f}" for v in s["gas_columns"]) + " |")
     if "dpm" in keys:
         s = results["dpm"][-1]["sanity"]
         lines += ["", f"DPMFoam: {s['substeps']} move-collide sub-steps over {round(t_end / DT_GAS)} gas steps "
