@@ -63,6 +63,16 @@ if (particleSource)
     for (label i = 0; i < n; ++i)
     {
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
+        if (!coupling.overlapsMesh(i))
+        {
+            // Outside the mesh (warned above): no gas, no drag (the gas could not receive its
+            // reaction). Its cell porosity would be 0, which no drag law accepts.
+            betaI[i] = 0;
+            betaV[i] = Zero;
+            gasAtParticles.porosity[i] = 1;
+            gasAtParticles.beta[i] = 0;
+            continue;
+        }
         const scalar eps =
             drag.kernelPorosity() ? (*epsKernel)[i] : epsCell[i];
         const scalar rho = rhoGas.value();

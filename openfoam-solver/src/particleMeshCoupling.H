@@ -74,6 +74,9 @@ public:
     void update(const ::pcdd::foam::ParticleSet& particles);
 
     label nParticles() const { return nParticles_; }
+    // Whether particle i overlaps some cell of the mesh (on any process) since the last
+    // update(); a particle that does not has no gas: no drag, no porosity, no deposition.
+    bool overlapsMesh(label i) const { return total_[i] > 0; }
 
     //- Cell porosity from the overlaps. alpha2D (quasi-2D only; may be null)
     //  receives the area porosity. Cells below alphaMin are clamped (counted).

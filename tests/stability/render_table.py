@@ -127,6 +127,40 @@ def main():
             lines.append(f"| {cell(c['case'])} | {cell(c['parameters'])} | {cell(c['expected'])} | "
                          f"{cell(outcome)} | {cell(c['message'])} | {'yes' if c['passed'] else 'NO'} |")
         lines.append("")
+    defaults = [(g, c) for g, _, _ in GROUPS if g in data for c in data[g]["cases"] if c.get("default")]
+    if defaults:
+        lines += ["## Findings", "",
+                  "**The default of fix coupling/pcdd's start-up check is 'check warn'.** Every case "
+                  "above the stop limit stops with 'check error'; with the default it runs, with a "
+                  "WARNING only:", ""]
+        lines += [f"* {g} / {cell(c['case'])}: {cell(c['default'])}" for g, c in defaults]
+        lines += ["",
+                  "Beyond the contact time's stop limit (t_c/5) a collision gains energy even inside "
+                  "velocity Verlet's bound for the undamped spring (t_c/2: t_c/1.57 is the bound): "
+                  "the DEM step enters the contact too late and the spring pushes the particles apart "
+                  "harder than they came in. Not fixed here (liggghts-plugin/src/fix_coupling_pcdd*, "
+                  "being rewritten); fix cohesion/hamaker, the other fix with this check, defaults to "
+                  "'check error'.",
+                  "",
+                  "**DEM-only runs have no contact-time check.** fix cohesion/hamaker checks the step "
+                  "against t_vdW in a DEM-only run, but nothing in pcdd's styles compares it with the "
+                  "contact time without fix coupling/pcdd (the contact rows above are coupled runs "
+                  "for that reason).",
+                  "",
+                  "**Fixed with this matrix:** pcddFoam stopped with `FOAM FATAL ERROR: drag law ..., "
+                  "particle N: porosity: must lie in (0, 1], got 0` when a particle overlapped no "
+                  "cell of the mesh (it had left it, or the DEM box is larger), right after warning "
+                  "that such particles' drag is lost (inlet / particles leaving the gas mesh): they "
+                  "now get beta = 0 (openfoam-solver/pcddFoam/updateParticles.H). A coupled run had "
+                  "no Courant-number check at its fixed step: pcddFoam now stops at the start above "
+                  "maxCourant (inlet group; openfoam-solver/pcddFoam/courantCheck.H).",
+                  "",
+                  "**Accuracy, not stability:** the restitution of a contact resolved by N steps "
+                  "drifts upwards as N falls (the e column of the timestep group: 0.5 is set); the "
+                  "restitution is checked (2 %) only where N >= 50. A 50 % initial overlap at "
+                  "kn 10 N/m sends the pair apart at 9 m/s: bounded by the stored spring energy, "
+                  "and nothing warns about initial overlaps.",
+                  ""]
     with open(out, "w") as f:
         f.write("\n".join(lines).rstrip("\n") + "\n")
     sys.exit(1 if missing else 0)

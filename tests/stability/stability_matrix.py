@@ -765,8 +765,47 @@ def group_hamaker():
             record("hamaker", case, params, "stops", ("stops: " if ok else "fails: ") +
                    f"dt = t_vdW/{tv / dt:.3g}", e, checks)
             continue
+        checks, summary = agglomerate_checks(r, m)
+        ok = all(p for _, p in checks)
+        record("hamaker", case, params, "runs", ("runs: " if ok else "fails: ") + summary,
+               first(r["warnings"], "van der Waals"), checks)
+    # Coupled (fix coupling/pcdd makes the check, with its own keyword 'check'): A = 1e-18 J at
+    # 1e-7 s with 'check error' stops; the default 'check warn' is recorded.
+    a, dt = 1e-18, 1e-7
+    tv = t_vdw(a)
+    sep = D + h0
+    parts = [(0.0, 0.0, 0.0, D, 0.01, 0.0, 0.0), (sep, 0.0, 0.0, D, -0.01, 0.005, 0.0),
+             (sep / 2, sep * math.sqrt(3) / 2, 0.0, D, 0.0, -0.005, 0.002)]
+    dist = [f"variable r{i}{j} equal sqrt((x[{i}]-x[{j}])^2+(y[{i}]-y[{j}])^2+(z[{i}]-z[{j}])^2)"
+            for i, j in ((1, 2), (1, 3), (2, 3))]
+    kw = dict(particles=parts, dt=dt, nsteps=200, kn=10.0, gamma=damping_for_restitution(10.0, m / 2),
+              hamaker=a, gravity=G, fixes=[f"fix vdw all cohesion/hamaker h0 {h0!r} s_max {s_max!r}"] + dist,
+              thermo_every=1, thermo_extra="f_vdw v_r12 v_r13 v_r23 f_cpl[1]",
+              box=(-1e-3, 1e-3, -1e-3, 1e-3, -1e-3, 1e-3))
+    name = "coupled_A1e-18_default"
+    r = run_coupled(os.path.join(ARGS.work, name), name, [], 10, **kw)
+    dchecks, dsum = agglomerate_checks(r, m)
+    w = first(r["warnings"], "stop limit")
+    default = (f"runs{' with a WARNING naming the stop limit' if w else ''}; "
+               f"{'bounded' if all(p for _, p in dchecks) else 'NOT bounded'} ({dsum})") \
+        if r["rc"] == 0 else f"stops (exit {r['rc']})"
+    name = "coupled_A1e-18_check_error"
+    r = run_coupled(os.path.join(ARGS.work, name), name, [], 10, cpl_extra="check error", **kw)
+    checks, e = stop_checks(r, "exceeds the stop limit of the van der Waals time scale at H0", "t_vdW",
+                            tv, PI / 2, "vdW")
+    ok = all(p for _, p in checks)
+    record("hamaker", "A 1e-18 J, dt 1e-07 s, coupled", "as above, coupled to uniform_gas_peer (gas at "
+           "rest), fix coupling/pcdd check error", "stops",
+           ("stops: " if ok else "fails: ") + f"dt = t_vdW/{tv / dt:.3g}", e, checks, default=default)
+
+
+def agglomerate_checks(r, m):
+    """Energy (KE in the centre-of-mass frame + E_vdW + contact springs) and cohesion of the
+    three-sphere agglomerate of group_hamaker."""
+    s_max = 1e-6
+    if True:
         rows = r["rows"]
-        checks = [("exit status 0", r["rc"] == 0)]
+        checks = [("exit status 0", r["rc"] == 0 and r.get("peer_rc", 0) == 0)]
         fin = bool(rows) and finite_rows(rows, ("kin", "px", "py", "pz", "vdw", "r12", "r13", "r23"))
         checks.append(("every value finite", fin))
         summary = "non-finite"
@@ -791,9 +830,7 @@ def group_hamaker():
                            f"(<= (d + s_max)/d = {(D + s_max) / D:.4f})", rmax <= D + s_max))
             summary = (f"energy excess {excess / scale:.1e} of the largest KE + spring energy, "
                        f"largest distance {rmax / D:.4f} d")
-        ok = all(p for _, p in checks)
-        record("hamaker", case, params, "runs", ("runs: " if ok else "fails: ") + summary,
-               first(r["warnings"], "van der Waals"), checks)
+        return checks, summary
 
 
 def group_overlap():
@@ -1062,6 +1099,29 @@ def group_inlet():
         ok = all(p for _, p in checks)
         record("inlet", f"inlet {u_in:g} m/s", params, "runs", ("runs: " if ok else "fails: ") + summary,
                line, checks)
+    # Particles leaving the gas mesh (the DEM box reaches 10 mm above it): particle 1 starts
+    # inside near the top at 3 m/s upwards and leaves; particle 2 is outside from the start and
+    # must fall freely (no gas, no drag: v_z = -g t).
+    r = run_foam_coupled(ARGS.work, "leaving_mesh", 1.7, dt_cfd, n_cpl, n_int,
+                         [(1e-3, 1e-3, 9.6e-3, D, 0.0, 0.0, 3.0), (1e-3, 1e-3, 15e-3, D, 0.0, 0.0, 0.0)],
+                         (0.0, 2e-3, 0.0, 2e-3, 0.0, 20e-3), 1.7)
+    rows = r["rows"]
+    warn = first([l.strip() for l in r["foam_out"].splitlines()], "overlap no cell of the mesh")
+    checks = [("both programs exit 0", r["foam_rc"] == 0 and r["rc"] == 0),
+              ("every value finite", bool(rows) and finite_rows(rows, ("vz1", "z1", "vz2", "z2"))),
+              (f"pcddFoam warns about the particles outside the mesh ('{warn}')", bool(warn))]
+    summary = "no output"
+    if rows and checks[1][1]:
+        free = max(abs(row["vz2"] + G * row["Time"]) for row in rows)
+        checks += [(f"particle 1 has left the mesh: z = {rows[-1]['z1'] * 1e3:.3f} mm (> 10 mm)",
+                    rows[-1]["z1"] > 10e-3 + D / 2),
+                   (f"particle 2 (outside) falls freely: largest |v_z + g t| = {free:.1e} m/s (<= 1e-12)",
+                    free <= 1e-12)]
+        summary = f"particle 1 left at 3 m/s, particle 2 outside falls freely (|v_z + g t| {free:.0e})"
+    ok = all(p for _, p in checks)
+    record("inlet", "particles leaving the gas mesh", "the 1.7 m/s column, DEM box 10 mm higher than "
+           "the mesh: one particle leaves through the outlet, one outside from the start", "runs",
+           ("runs: " if ok else "fails: ") + summary, warn or foam_fatal(r["foam_out"]), checks)
     # The limit itself is a setting: a value that is not a positive number is refused.
     r = run_foam_coupled(ARGS.work, "maxCourant_negative", 1.7, dt_cfd, n_cpl, n_int,
                          [(1e-3, 1e-3, 5e-3, D, 0.0, 0.0, 0.0)], (0.0, 2e-3, 0.0, 2e-3, 0.0, 10e-3),
