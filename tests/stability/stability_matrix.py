@@ -83,8 +83,8 @@ def beta_sn(slip, d):
 
 def beta_law(law, eps, slip, d):
     """Each drag law's beta [kg/s] from its published form (per particle, pressure-gradient force
-    separate: beta = K V_p / (1 - eps) for exchange coefficients K). Koch-Hill and Beetstra only
-    in the Stokes limit (slip 0) here."""
+    separate: beta = K V_p / (1 - eps) for exchange coefficients K; Koch-Hill's normalised total
+    force F: beta = 3 pi mu d eps^2 F, Beetstra's normalised drag: beta = 3 pi mu d eps F)."""
     phi = 1.0 - eps
     s3 = 3 * PI * MU * d
     if law == "SchillerNaumann":
@@ -109,17 +109,34 @@ def beta_law(law, eps, slip, d):
         chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
         cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
         return PI * d * d / 8.0 * cd * RHO_G * eps ** (2 - chi) * slip
-    if law == "KochHill" and slip == 0.0:  # beta = 3 pi mu d eps^2 F0(phi), HKL 2001
+    if law == "KochHill":  # Hill, Koch & Ladd 2001, Benyahia et al. 2006 (MFiX KOCH_HILL)
+        re = eps * RHO_G * slip * d / (2 * MU)
+        w = math.exp(-10 * (0.4 - phi) / phi) if phi > 0 else 0.0
+        plogp = phi * math.log(phi) if phi > 0 else 0.0
+        cz = 10 * phi / eps ** 3
+        if phi < 0.4:
+            f0 = (1 - w) * (1 + 3 * math.sqrt(phi / 2) + 135 / 64 * plogp + 17.14 * phi) / \
+                (1 + 0.681 * phi - 8.48 * phi ** 2 + 8.16 * phi ** 3) + w * cz
+            f2 = (1 - w) * (1 + 3 * math.sqrt(phi / 2) + 135 / 64 * plogp + 17.89 * phi) / \
+                (1 + 0.681 * phi - 11.03 * phi ** 2 + 15.41 * phi ** 3) + w * cz
+        else:
+            f0 = f2 = cz
+        f3 = 0.9351 * phi + 0.03667 if phi < 0.0953 else 0.0673 + 0.212 * phi + 0.0232 / eps ** 5
         if phi <= 0.01:
-            return s3 * eps ** 2
-        if phi >= 0.4:
-            return s3 * eps ** 2 * 10 * phi / eps ** 3
-        w = math.exp(-10 * (0.4 - phi) / phi)
-        f0 = (1 - w) * (1 + 3 * math.sqrt(phi / 2) + 135 / 64 * phi * math.log(phi) + 17.14 * phi) / \
-            (1 + 0.681 * phi - 8.48 * phi ** 2 + 8.16 * phi ** 3) + w * 10 * phi / eps ** 3
-        return s3 * eps ** 2 * f0
-    if law == "Beetstra" and slip == 0.0:  # beta = 3 pi mu d eps [10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi))]
-        return s3 * eps * (10 * phi / eps ** 2 + eps ** 2 * (1 + 1.5 * math.sqrt(phi)))
+            re1 = (f2 - 1) / (3 / 8 - f3)
+            f = 1 + 3 / 8 * re if re <= re1 else f2 + f3 * re
+        else:
+            f1 = math.sqrt(2 / phi) / 40 if phi <= 0.1 else 0.11 + 5.1e-4 * math.exp(11.6 * phi)
+            re2 = (f3 + math.sqrt(f3 ** 2 - 4 * f1 * (f0 - f2))) / (2 * f1)
+            f = f0 + f1 * re ** 2 if re <= re2 else f2 + f3 * re
+        return s3 * eps ** 2 * f
+    if law == "Beetstra":  # Beetstra, van der Hoef & Kuipers 2007, monodisperse
+        re = eps * RHO_G * slip * d / MU
+        f = 10 * phi / eps ** 2 + eps ** 2 * (1 + 1.5 * math.sqrt(phi))
+        if re > 0:
+            f += 0.413 * re / (24 * eps ** 2) * (1 / eps + 3 * eps * phi + 8.4 * re ** -0.343) / \
+                (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2))
+        return s3 * eps * f
     return None
 
 
@@ -213,7 +230,7 @@ pair_coeff * *
 
 def dem_input(path, particles, dt, nsteps, kn=10.0, gamma=0.0, hamaker=0.0, box=(-1e-3, 1e-3) * 3,
               boundary="f f f", gravity=0.0, fixes=(), late_fixes=(), thermo_every=1,
-              thermo_extra="", skin=None, comm_cutoff=None):
+              thermo_extra="", skin=None, comm_cutoff=None, material=None):
     """A LIGGGHTS input: particles = list of (x, y, z, d, vx, vy, vz); gravity along -z."""
     xl, xh, yl, yh, zl, zh = box
     skin = skin if skin is not None else max(p[3] for p in particles)
@@ -221,7 +238,7 @@ def dem_input(path, particles, dt, nsteps, kn=10.0, gamma=0.0, hamaker=0.0, box=
              "communicate single vel yes" + (f" cutoff {comm_cutoff!r}" if comm_cutoff else ""),
              "units si", f"region box block {xl!r} {xh!r} {yl!r} {yh!r} {zl!r} {zh!r} units box",
              "create_box 1 box", f"neighbor {skin!r} bin", "neigh_modify delay 0",
-             MATERIAL.format(kn=kn, gamma=gamma, hamaker=hamaker), f"timestep {dt!r}"]
+             material or MATERIAL.format(kn=kn, gamma=gamma, hamaker=hamaker), f"timestep {dt!r}"]
     for i, (x, y, z, d, vx, vy, vz) in enumerate(particles, start=1):
         lines += [f"create_atoms 1 single {x!r} {y!r} {z!r} units box",
                   f"set atom {i} diameter {d!r} density {RHO_P!r}", f"group p{i} id {i}",
@@ -461,6 +478,7 @@ def group_contact():
         tc = contact_time(kn, m_eff)
         contact_case("contact", f"kn {kn:g} N/m", f"d 54 um, dt_DEM 1e-7 s, e 0.5, coupled (gas at rest)",
                      kn, dt, stop=tc / dt < 5)
+    group_hertz()
 
 
 def group_timestep():
@@ -562,6 +580,9 @@ def law_limits(law, b):
     s3 = 3 * PI * MU * D
     notes = [f"Stokes limit at eps 1: {b[(law, 1.0, 0.0)] / s3:.4g} x 3 pi mu d, "
              f"at eps 0.36: {b[(law, 0.36, 0.0)] / s3:.4g} x, at eps 0.2: {b[(law, 0.2, 0.0)] / s3:.4g} x"]
+    if law not in ("SchillerNaumann", "Ergun"):
+        notes.append(f"lone sphere (eps 1) at slip 1.7 m/s (Re {re_p(1.7, D):.3g}): "
+                     f"{b[(law, 1.0, 1.7)] / beta_sn(1.7, D):.4g} x Schiller-Naumann")
     if law == "Gidaspow":
         notes.append(f"switch at eps 0.8: beta jumps by x{b[(law, 0.8, 0.1)] / b[(law, 0.8 - 1e-9, 0.1)]:.4g} "
                      f"(slip 0.1 m/s; Ergun below, Wen-Yu from 0.8)")
@@ -661,7 +682,7 @@ def read_dump(path):
     return snaps[-1] if snaps else []
 
 
-def kernel_drag_case(case, params, positions, lam, h, floor=0.36):
+def kernel_drag_case(case, params, positions, lam, h, floor=0.36, law="PCDD"):
     """Particles at rest in a gas moving at 0.1 m/s along x, PCDD on the kernel porosity of
     fix porosity/kernel (lambda given); the porosity and the velocity after one coupling interval
     of every particle against the kernel sum and the PCDD formula computed here."""
@@ -673,9 +694,9 @@ def kernel_drag_case(case, params, positions, lam, h, floor=0.36):
              f"dump d all custom {n} eps.dump id x y z vx f_eps", f"dump_modify d format {fmt}"]
     parts = [(x, y, z, D, 0.0, 0.0, 0.0) for x, y, z in positions]
     span = max(max(abs(c) for c in p) for p in positions) + 1e-3
-    r = run_coupled(work, name, ["--drag-law", "PCDD", "--porosity-source", "kernel",
+    r = run_coupled(work, name, ["--drag-law", law, "--porosity-source", "kernel",
                                  "--gas-velocity", repr(u), "0", "0"], n,
-                    cpl_extra="porosity f_eps porosity_source kernel drag_law PCDD",
+                    cpl_extra=f"porosity f_eps porosity_source kernel drag_law {law}",
                     particles=parts, dt=dt, nsteps=n, kn=10.0, box=(-span, span) * 3, skin=D,
                     fixes=fixes, thermo_every=n,
                     thermo_extra="f_eps[1] f_eps[2] f_eps[3] f_cpl[1] f_cpl[2] f_cpl[3] f_cpl[4]")
@@ -695,12 +716,18 @@ def kernel_drag_case(case, params, positions, lam, h, floor=0.36):
     checks.append((f"epsilon_i at the end = max(1 - lambda sum W V, {floor}) from the kernel sum here: "
                    f"largest difference {eps_err:.1e} (<= 1e-9)", eps_err <= 1e-9))
     v_err = 0.0
+    src = "the formula here"
+    if beta_law(law, 0.5, u, D) is None:
+        src = "pcdd::core (no formula here at slip > 0)"
+        probed = probe([(law, e, u) for e in eps_ref])
     for a, e in zip(snap, eps_ref):
-        beta = beta_law("PCDD", e, u, D)
+        beta = beta_law(law, e, u, D)
+        if beta is None:
+            beta = probed[(law, e, u)]
         v_ref = u * (1 - math.exp(-n * dt * beta / mass(D)))
         v_err = max(v_err, rel(a["vx"], v_ref))
-    checks.append((f"drag finite: every velocity after one interval = 0.1 (1 - exp(-dt beta_PCDD"
-                   f"(eps_i)/m)) (largest relative difference {v_err:.1e} <= 1e-9)",
+    checks.append((f"{law}: drag finite, every velocity after one interval = 0.1 (1 - exp(-dt "
+                   f"beta(eps_i)/m)), beta from {src} (largest relative difference {v_err:.1e} <= 1e-9)",
                    all(math.isfinite(a["vx"]) for a in snap) and v_err <= 1e-9))
     return r, checks, (clamped_ref, clamped_end)
 
@@ -729,6 +756,15 @@ def group_porosity():
            "fraction 0.49), lambda 3, h 2.5 d, PCDD on the kernel porosity, gas 0.1 m/s",
            "runs", ("runs: " if ok else "fails: ") + f"{clamped} of 125 clamped to 0.36 (each of 11 evaluations), drag finite",
            w, checks)
+    checks = []
+    for law in LAWS[1:]:
+        r, c, (n0, n1) = kernel_drag_case(f"towards packing {law}", "", lattice, 3.0, 2.5 * D, law=law)
+        checks += [(f"{law}: {c[0][0]}", c[0][1])] + c[1:] + [
+            (f"{law}: {n0} clamped (step 0)", n0 == clamped)]
+    ok = all(p for _, p in checks)
+    record("porosity", "towards packing, the other drag laws", "the same lattice, each of the "
+           "other seven laws on the kernel porosity", "runs", ("runs: " if ok else "fails: ") +
+           f"{clamped} of 125 clamped, drag finite and as each law gives at the floor", "", checks)
     eps1 = 1 - 66 * D ** 3 / (720 * (2.5 * D) ** 3)
     r, checks, _ = kernel_drag_case("towards 1 (lone particle)", "", [(0.0, 0.0, 0.0)], 1.0, 2.5 * D)
     ok = all(p for _, p in checks)
@@ -1134,6 +1170,64 @@ def group_inlet():
            ("stops: " if ok else "fails: ") + "bad setting refused", "FOAM FATAL IO ERROR: " + msg, checks)
 
 
+HERTZ = """hard_particles yes
+fix m1 all property/global youngsModulus peratomtype {E!r}
+fix m2 all property/global poissonsRatio peratomtype {nu!r}
+fix m3 all property/global coefficientRestitution peratomtypepair 1 {e!r}
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.0
+pair_style gran model hertz tangential no_history
+pair_coeff * *
+"""
+
+
+def hertz_time(m_eff, r_eff, e_star, v):
+    """Elastic Hertz impact duration 2 I delta_max / v, I = int_0^1 (1 - x^(5/2))^(-1/2) dx,
+    delta_max = (15 m v^2 / (16 E* sqrt(R)))^(2/5) (Johnson 1985, §11.4); I by the midpoint rule
+    on x = 1 - y^2 (smooth integrand 2y/sqrt(1 - (1-y^2)^2.5))."""
+    n = 20000
+    integral = 0.0
+    for k in range(n):
+        y = (k + 0.5) / n
+        x = 1 - y * y
+        integral += 2 * y / math.sqrt(1 - x ** 2.5) / n
+    dmax = (15 * m_eff * v * v / (16 * e_star * math.sqrt(r_eff))) ** 0.4
+    return 2 * integral * dmax / v
+
+
+def group_hertz():
+    dt, nu, v = 1e-7, 0.25, 0.05
+    m_eff = mass(D) / 2
+    for young in (5e6, 5e8, 5e10):
+        e_star = young / (2 * (1 - nu * nu))
+        th = hertz_time(m_eff, D / 4, e_star, 2 * v)
+        case = f"hertz E {young:g} Pa"
+        name = f"hertz_E{young:g}"
+        stop = th / dt < 5
+        gap = 2 * v * 2 * dt
+        nsteps = int(math.ceil(max(40, (2 * dt + 4 * th) / dt) / 10) * 10)
+        kw = dict(particles=[(-(D + gap) / 2, 0.0, 0.0, D, v, 0.0, 0.0), ((D + gap) / 2, 0.0, 0.0, D, -v, 0.0, 0.0)],
+                  dt=dt, nsteps=nsteps, box=(-2e-3, 2e-3, -1e-3, 1e-3, -1e-3, 1e-3), skin=D,
+                  material=HERTZ.format(E=young, nu=nu, e=E_REST))
+        params = (f"d 54 um, nu 0.25, e 0.5, impact 0.1 m/s (impact_velocity 0.1), dt 1e-7 s, "
+                  f"hard_particles yes, "
+                  f"t_H {th:.3g} s = {th / dt:.3g} steps, coupled")
+        r = run_coupled(os.path.join(ARGS.work, name), name, [], 10, cpl_extra="impact_velocity 0.1", **kw)
+        r.update(m1=mass(D), m2=mass(D), v1=v, v2=-v, ke0=mass(D) * v * v)
+        if not stop:
+            checks, sm = collision_checks(r, False)
+            ok = all(p for _, p in checks)
+            record("contact", case, params, "runs", ("runs: " if ok else "fails: ") + sm +
+                   f"; t_H = {th:.4g} s = {th / dt:.3g} steps", first(r["warnings"], "contact time"), checks)
+            continue
+        default = default_summary(r)
+        r2 = run_coupled(os.path.join(ARGS.work, name + "_check_error"), name + "_check_error", [], 10,
+                         cpl_extra="impact_velocity 0.1 check error", **kw)
+        checks, e = stop_checks(r2, "exceeds the stop limit of the contact time", "t_c", th, 5, "contact time")
+        ok = all(p for _, p in checks)
+        record("contact", case, params + ", check error", "stops", ("stops: " if ok else "fails: ") +
+               f"t_H = {th:.4g} s = {th / dt:.3g} steps", e, checks, default=default)
+
+
 GROUPS = {}
 
 
@@ -1167,5 +1261,5 @@ def main():
 
 
 if __name__ == "__main__":
-    GROUPS.update({k[6:]: v for k, v in dict(globals()).items() if k.startswith("group_")})
+    GROUPS.update({k[6:]: v for k, v in dict(globals()).items() if k.startswith("group_") and k != "group_hertz"})
     main()
