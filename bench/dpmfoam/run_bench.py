@@ -128,8 +128,11 @@ def foam_list(path, kind):
     elif re.search(r"internalField\s+uniform", text):
         v = re.search(r"internalField\s+uniform\s+(\([^)]*\)|[^;]+);", text).group(1)
         return [tuple(float(x) for x in v.strip("()").split())] if kind == "vector" else [float(v)]
-    else:
-        body = text[re.search(r"\n\d+\s*\n\(", text).end():]
+    else:  # a plain list: "N\n(\n...\n)" or, when short, "N(...)" on one line
+        m = re.search(r"\n(\d+)\s*\(", text)
+        if not m:
+            raise SystemExit(f"{path}: no list")
+        body = text[m.end():]
     if kind == "vector":
         return [tuple(float(x) for x in t.split()) for t in re.findall(r"\(([^()]*)\)", body.split("\n)\n")[0])]
     return [float(x) for x in body.split(")")[0].split()]
