@@ -389,7 +389,7 @@ void FixCouplingPcdd::use_stored_forces() {
     // velocity since (set, velocity, displace_atoms...) keeps the forces of the setup.
     bool unchanged = true;
     for (int k = 0; k < 3; ++k)
-      unchanged = unchanged && x[i][k] == row[kXx + k] && v[i][k] == row[kVx + k] &&
+      unchanged = unchanged && x[i][k] == row[kXx + k] && v[i][k] == row[kSx + k] &&
                   (!omega || omega[i][k] == row[kWx + k]);
     if (!unchanged) continue;
     for (int k = 0; k < 3; ++k) {
@@ -434,13 +434,17 @@ void FixCouplingPcdd::end_of_step() {
   const int nlocal = atom->nlocal;
   double** v = atom->v;
   double** f = atom->f;
+  Kick* kick = kick_.data();
   for (int i = 0; i < nlocal; ++i) {
-    double* row = data_[i];
-    if (row[kPending] == kNothing) continue;
-    for (int k = 0; k < 3; ++k) v[i][k] = row[kVx + k];
-    if (row[kPending] == kVelocityAndForce)
-      for (int k = 0; k < 3; ++k) f[i][k] = row[kFx + k];
-    row[kPending] = kNothing;
+    Kick& kk = kick[i];
+    if (kk.pending == kNothing) continue;
+    double* vi = v[i];
+    for (int k = 0; k < 3; ++k) vi[k] = kk.v[k];
+    if (kk.pending == kVelocityAndForce) {
+      double* fi = f[i];
+      for (int k = 0; k < 3; ++k) fi[k] = kk.f[k];
+    }
+    kk.pending = kNothing;
   }
   if (update->ntimestep != update->laststep) return;
   // The last step of the run: the torque nve/sphere's next initial_integrate would use (it is
@@ -456,6 +460,7 @@ void FixCouplingPcdd::end_of_step() {
     for (int k = 0; k < 3; ++k) {
       row[kTx + k] = torque ? torque[i][k] : 0.0;
       row[kXx + k] = x[i][k];
+      row[kSx + k] = v[i][k];
       row[kWx + k] = omega ? omega[i][k] : 0.0;
     }
   }
@@ -470,85 +475,77 @@ const double* FixCouplingPcdd::porosity_values() const {
   return k < 0 ? nullptr : modify->fix[k]->vector_atom;
 }
 
+void FixCouplingPcdd::set_gain(StepData& s, double m, double h) {
+  s.gain = analytic_drag_factor(s.beta, m, h) * h / m;
+  s.mass = m;
+}
+
 void FixCouplingPcdd::half_step(const std::vector<double>& force, std::vector<double>& velocity) {
   const double h = 0.5 * update->dt;
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
-  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
+  StepData* step = step_.data();
+  double total[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = particle_mass(i);
-    const double d = 2.0 * radius[i];
-    const double vp = kPi * d * d * d / 6.0;
-    double* row = data_[i];
-    const double beta = row[kBeta];
-    // β, m and Δt/2 are constant over a coupling step: the factor (an expm1 and a division,
-    // the most expensive part of the step) is computed once and reused; the values are the
-    // ones analytic_drag_step(v, u, β, F_o, m, Δt/2) gives (the same arithmetic).
-    if (!(row[kPhiBeta] == beta && row[kPhiMass] == m && row[kPhiDt] == h)) {
-      row[kPhi] = analytic_drag_factor(beta, m, h);
-      row[kPhiBeta] = beta;
-      row[kPhiMass] = m;
-      row[kPhiDt] = h;
-    }
-    const double phi = row[kPhi];
+    StepData& s = step[i];
+    const double m = rmass[i];
+    if (s.mass != m) set_gain(s, m, h);
     for (int k = 0; k < 3; ++k) {
-      const double f_other = force[3 * i + k] - vp * row[kGx + k];
-      const DragStep s =
-          analytic_drag_step(velocity[3 * i + k], row[kUx + k], beta, f_other, m, h, phi);
-      velocity[3 * i + k] = s.velocity;
-      row[kIx + k] += s.drag_impulse;
-      total_impulse_[k] += s.drag_impulse;
+      // Δv = (v_∞ − v)(1 − e^−x) = gain · (β (u − v) + F_o): pcdd::analytic_drag_step with
+      // its factor folded into the gain; the drag impulse is m Δv − F_o Δt/2.
+      const double f_other = force[3 * i + k] + s.f_gas[k];
+      const double dv = s.gain * (s.beta * (s.u[k] - velocity[3 * i + k]) + f_other);
+      velocity[3 * i + k] += dv;
+      const double impulse = m * dv - f_other * h;
+      s.impulse[k] += impulse;
+      total[k] += impulse;
     }
   }
+  for (int k = 0; k < 3; ++k) total_impulse_[k] += total[k];
 }
 
 void FixCouplingPcdd::both_halves_step() {
   // Both halves of a DEM step inside one coupling step (no exchange between them: 2n − 1 of
-  // every 2n post_force calls), in one pass over the particles: per particle the same
-  // arithmetic in the same order as drag_step's two passes (bitwise the same v, f and
-  // impulses); the right halves' impulses are added to the run's total after all left ones,
-  // as there.
+  // every 2n post_force calls), in one pass over the particles, reading LIGGGHTS' v and f in
+  // place: per component two half steps Δv = gain (β (u − v) + F_o) with F_o held, the force
+  // m Δv_left/(Δt/2) for final_integrate, v_j and the next half kick's force for end_of_step.
   const double h = 0.5 * update->dt;
+  const double inv_h = 1.0 / h;
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
-  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
   double** v = atom->v;
   double** f = atom->f;
-  std::vector<double>& right = v_left_;  // scratch: the right halves' impulses
-  right.assign(3 * static_cast<std::size_t>(nlocal), 0.0);
+  StepData* step = step_.data();
+  Kick* kick = kick_.data();
+  double total[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = particle_mass(i);
-    const double d = 2.0 * radius[i];
-    const double vp = kPi * d * d * d / 6.0;
-    double* row = data_[i];
-    const double beta = row[kBeta];
-    if (!(row[kPhiBeta] == beta && row[kPhiMass] == m && row[kPhiDt] == h)) {
-      row[kPhi] = analytic_drag_factor(beta, m, h);
-      row[kPhiBeta] = beta;
-      row[kPhiMass] = m;
-      row[kPhiDt] = h;
-    }
-    const double phi = row[kPhi];
+    StepData& s = step[i];
+    const double m = rmass[i];
+    if (s.mass != m) set_gain(s, m, h);
+    const double gain = s.gain, beta = s.beta, m_over_h = m * inv_h;
+    double* vi = v[i];
+    double* fi = f[i];
+    Kick& kk = kick[i];
     for (int k = 0; k < 3; ++k) {
-      const double v_start = v[i][k];
-      const double f_other = f[i][k] - vp * row[kGx + k];
-      const DragStep left = analytic_drag_step(v_start, row[kUx + k], beta, f_other, m, h, phi);
-      row[kIx + k] += left.drag_impulse;
-      total_impulse_[k] += left.drag_impulse;
-      const DragStep r = analytic_drag_step(left.velocity, row[kUx + k], beta, f_other, m, h, phi);
-      row[kIx + k] += r.drag_impulse;
-      right[3 * i + k] = r.drag_impulse;
-      f[i][k] = m * (left.velocity - v_start) / h;
-      row[kVx + k] = left.velocity;
-      row[kFx + k] = m * (r.velocity - left.velocity) / h;
+      const double u = s.u[k];
+      const double f_other = fi[k] + s.f_gas[k];
+      const double dv_left = gain * (beta * (u - vi[k]) + f_other);
+      const double v_j = vi[k] + dv_left;
+      const double dv_right = gain * (beta * (u - v_j) + f_other);
+      const double impulse = m * (dv_left + dv_right) - 2.0 * h * f_other;
+      s.impulse[k] += impulse;
+      total[k] += impulse;
+      fi[k] = m_over_h * dv_left;
+      kk.v[k] = v_j;
+      kk.f[k] = m_over_h * dv_right;
     }
-    row[kPending] = kVelocityAndForce;
+    kk.pending = kVelocityAndForce;
   }
-  for (int i = 0; i < nlocal; ++i)
-    if (mask[i] & groupbit)
-      for (int k = 0; k < 3; ++k) total_impulse_[k] += right[3 * i + k];
+  for (int k = 0; k < 3; ++k) total_impulse_[k] += total[k];
   halves_done_ += 2;
 }
 
@@ -561,6 +558,7 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
   }
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
+  const double* rmass = atom->rmass;
   double** v = atom->v;
   double** f = atom->f;
   std::vector<double>& v0 = v0_;
@@ -589,13 +587,13 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
     // f for final_integrate (v_A → v_j up to round-off); end_of_step sets v_j exactly.
     for (int i = 0; i < nlocal; ++i) {
       if (!(mask[i] & groupbit)) continue;
-      const double m = particle_mass(i);
-      double* row = data_[i];
+      const double m = rmass[i];
+      Kick& kk = kick_[i];
       for (int k = 0; k < 3; ++k) {
         f[i][k] = m * (vel[3 * i + k] - v0[3 * i + k]) / h;
-        row[kVx + k] = vel[3 * i + k];
+        kk.v[k] = vel[3 * i + k];
       }
-      row[kPending] = kVelocity;
+      kk.pending = kVelocity;
     }
   }
   if (!right_half) return;
@@ -608,14 +606,14 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
   // post_force it is set at end_of_step, after this step's final_integrate.
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = particle_mass(i);
-    double* row = data_[i];
+    const double m = rmass[i];
+    Kick& kk = kick_[i];
     for (int k = 0; k < 3; ++k) {
       const double f_right = m * (vel[3 * i + k] - v_left[3 * i + k]) / h;
-      if (left_half) row[kFx + k] = f_right;
+      if (left_half) kk.f[k] = f_right;
       else f[i][k] = f_right;
     }
-    if (left_half) row[kPending] = kVelocityAndForce;
+    if (left_half) kk.pending = kVelocityAndForce;
   }
 }
 
@@ -654,14 +652,20 @@ void FixCouplingPcdd::exchange_state(const std::vector<double>& velocity) {
   });
   if (!why.empty()) fail(why);
   const double me = comm->me;
+  const double h = 0.5 * update->dt;
   for (std::size_t j = 0; j < local.size(); ++j) {
-    double* row = data_[local[j]];
-    row[kBeta] = fl.beta[j];
+    const int i = local[j];
+    StepData& st = step_[i];
+    st.beta = fl.beta[j];
+    const double d = 2.0 * atom->radius[i];
+    const double vp = kPi * d * d * d / 6.0;
     for (int k = 0; k < 3; ++k) {
-      row[kUx + k] = fl.gas_velocity[3 * j + k];
-      row[kGx + k] = fl.pressure_gradient[3 * j + k];
-      row[kIx + k] = 0.0;
+      st.u[k] = fl.gas_velocity[3 * j + k];
+      st.f_gas[k] = -vp * fl.pressure_gradient[3 * j + k];
+      st.impulse[k] = 0.0;
     }
+    set_gain(st, atom->rmass[i], h);
+    double* row = data_[i];
     row[kHasData] = 1.0;
     row[kSourceRank] = me;
   }
@@ -682,7 +686,7 @@ void FixCouplingPcdd::send_momentum() {
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
     m.id.push_back(atom->tag[i]);
-    for (int k = 0; k < 3; ++k) m.impulse.push_back(data_[i][kIx + k]);
+    for (int k = 0; k < 3; ++k) m.impulse.push_back(step_[i].impulse[k]);
     source.push_back(static_cast<int>(data_[i][kSourceRank]));
   }
   m.id.insert(m.id.end(), removed_tags_.begin(), removed_tags_.end());
@@ -693,8 +697,7 @@ void FixCouplingPcdd::send_momentum() {
   removed_source_.clear();
   for (int i = 0; i < nlocal; ++i) {
     data_[i][kHasData] = 0.0;
-    data_[i][kBeta] = 0.0;
-    for (int k = 0; k < 3; ++k) data_[i][kUx + k] = data_[i][kGx + k] = data_[i][kIx + k] = 0.0;
+    step_[i] = StepData{};  // no gas data until the next exchange (free motion: mass 0)
   }
   have_interval_ = false;
   halves_done_ = 0;
@@ -712,7 +715,7 @@ void FixCouplingPcdd::send_momentum() {
 void FixCouplingPcdd::particle_removed(int i) {
   if (data_[i][kHasData] == 0.0) return;
   removed_tags_.push_back(atom->tag[i]);
-  for (int k = 0; k < 3; ++k) removed_impulse_.push_back(data_[i][kIx + k]);
+  for (int k = 0; k < 3; ++k) removed_impulse_.push_back(step_[i].impulse[k]);
   removed_source_.push_back(static_cast<int>(data_[i][kSourceRank]));
 }
 
@@ -783,7 +786,7 @@ int FixCouplingPcdd::pack_restart(int i, double* buf) {
     buf[2 + k] = row[kOx + k];
     buf[5 + k] = row[kTx + k];
     buf[8 + k] = row[kXx + k];
-    buf[11 + k] = row[kVx + k];
+    buf[11 + k] = row[kSx + k];
     buf[14 + k] = row[kWx + k];
   }
   return kPeratomValues;
@@ -803,7 +806,7 @@ void FixCouplingPcdd::unpack_restart(int nlocal, int nth) {
     row[kOx + k] = extra[m + 2 + k];
     row[kTx + k] = extra[m + 5 + k];
     row[kXx + k] = extra[m + 8 + k];
-    row[kVx + k] = extra[m + 11 + k];
+    row[kSx + k] = extra[m + 11 + k];
     row[kWx + k] = extra[m + 14 + k];
   }
 }
@@ -812,27 +815,41 @@ int FixCouplingPcdd::size_restart(int /*i*/) { return kPeratomValues; }
 
 int FixCouplingPcdd::maxsize_restart() { return kPeratomValues; }
 
-void FixCouplingPcdd::grow_arrays(int nmax) { memory->grow(data_, nmax, kColumns, "coupling/pcdd:data"); }
+void FixCouplingPcdd::grow_arrays(int nmax) {
+  memory->grow(data_, nmax, kColumns, "coupling/pcdd:data");
+  step_.resize(nmax);
+  kick_.resize(nmax);
+}
 
 void FixCouplingPcdd::copy_arrays(int i, int j, int /*delflag*/) {
   std::memcpy(data_[j], data_[i], sizeof(double) * kColumns);
+  step_[j] = step_[i];
+  kick_[j] = kick_[i];
 }
 
 void FixCouplingPcdd::set_arrays(int i) {
   // A particle created during a coupling step has no gas data until the next step: no drag.
   for (int k = 0; k < kColumns; ++k) data_[i][k] = 0.0;
+  step_[i] = StepData{};
+  kick_[i] = Kick{};
 }
 
 int FixCouplingPcdd::pack_exchange(int i, double* buf) {
   for (int k = 0; k < kColumns; ++k) buf[k] = data_[i][k];
-  return kColumns;
+  std::memcpy(buf + kColumns, &step_[i], sizeof(StepData));
+  std::memcpy(buf + kColumns + kStepValues, &kick_[i], sizeof(Kick));
+  return kColumns + kStepValues + kKickValues;
 }
 
 int FixCouplingPcdd::unpack_exchange(int nlocal, double* buf) {
   for (int k = 0; k < kColumns; ++k) data_[nlocal][k] = buf[k];
-  return kColumns;
+  std::memcpy(&step_[nlocal], buf + kColumns, sizeof(StepData));
+  std::memcpy(&kick_[nlocal], buf + kColumns + kStepValues, sizeof(Kick));
+  return kColumns + kStepValues + kKickValues;
 }
 
-double FixCouplingPcdd::memory_usage() { return double(atom->nmax) * kColumns * sizeof(double); }
+double FixCouplingPcdd::memory_usage() {
+  return double(atom->nmax) * (kColumns + kStepValues + kKickValues) * sizeof(double);
+}
 
 }  // namespace pcdd::liggghts

@@ -26,6 +26,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fix.h"
@@ -67,25 +68,51 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void particle_removed(int i);
 
  private:
-  // Per-atom columns of data_: the gas data of the current coupling step, the drag impulse
-  // accumulated over it and the rank that passed the particle's state to the CFD side (they
-  // travel with the atoms between ranks); and, from post_force to end_of_step of one step, the
-  // analytic velocity at the step's time (kV*) and the force for the next step's first half
-  // kick (kF*), kPending = what end_of_step sets. At the last step of a run: the forces F_o of
-  // its post_force (kO*), and at its end_of_step the torque (kT*), position (kX*) and angular
-  // velocity (kW*), kStored = 1 (with kV* = v_j: the state the forces belong to); these go to
-  // restart files, and kStored = 2 marks values read from one. kPhi: the drag factor
-  // pcdd::analytic_drag_factor(β, m, Δt/2) of the particle, computed for the β, m and Δt/2 in
-  // kPhiBeta, kPhiMass, kPhiDt (recomputed when any of them differs: in practice once per
-  // particle and coupling step instead of in each of its 2n half steps; 0 = none yet).
-  enum Column {
-    kBeta, kUx, kUy, kUz, kGx, kGy, kGz, kIx, kIy, kIz, kHasData, kSourceRank,
-    kVx, kVy, kVz, kFx, kFy, kFz, kPending,
-    kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kWx, kWy, kWz, kStored,
-    kPhi, kPhiBeta, kPhiMass, kPhiDt, kColumns
+  // Per-atom state, in three records that travel with the atoms between ranks (grow_arrays ...
+  // unpack_exchange). What every DEM step reads and writes is kept apart from what it does not,
+  // each in one contiguous record per atom: the step's work is then a few cache lines per
+  // particle (it was a 38-double row walked in five passes).
+  //
+  // StepData: the gas data of the open coupling step, what the two analytic half steps of a DEM
+  // step need of them, and the drag impulse accumulated over the step. gain = φ Δt/(2m) with
+  // φ = pcdd::analytic_drag_factor(β, m, Δt/2), so that a half step is
+  //     Δv = gain · (β (u − v) + F_o)
+  // (the one expm1 and division of the step, computed once per particle and coupling step when
+  // the gas data arrive; again whenever the particle's mass differs from `mass`: mass 0 = not
+  // computed yet, e.g. a particle created during the step, which moves freely until the next).
+  struct StepData {
+    double beta;        // β [kg/s] (0: no gas data)
+    double gain;        // φ Δt/(2m) [s/kg]
+    double mass;        // the m gain was computed for [kg]
+    double u[3];        // gas velocity at the particle [m/s]
+    double f_gas[3];    // −V_p ∇p, the pressure-gradient force on the particle [N]
+    double impulse[3];  // drag impulse over the open coupling step [N s]
   };
+  // Kick: from post_force to end_of_step of one step, the analytic velocity at the step's time
+  // (v_j) and the force for the next step's first half kick (f_R), and what end_of_step sets.
+  struct Kick {
+    double v[3];
+    double f[3];
+    double pending;  // a Pending value
+  };
+  // Columns of data_ (read once per coupling step or run): whether the particle got gas data
+  // this coupling step and the rank that passed its state to the CFD side; at the last step of
+  // a run the forces F_o of its post_force (kO*), and at its end_of_step the torque (kT*),
+  // position (kX*), velocity v_j (kS*) and angular velocity (kW*), kStored = 1: the state the
+  // forces belong to. These go to restart files; kStored = 2 marks values read from one.
+  enum Column {
+    kHasData, kSourceRank,
+    kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kSx, kSy, kSz, kWx, kWy, kWz, kStored, kColumns
+  };
+  // Both are copied and exchanged as plain doubles (memcpy).
+  static_assert(std::is_trivially_copyable_v<StepData> && sizeof(StepData) == 12 * sizeof(double));
+  static_assert(std::is_trivially_copyable_v<Kick> && sizeof(Kick) == 7 * sizeof(double));
+  static constexpr int kStepValues = static_cast<int>(sizeof(StepData) / sizeof(double));
+  static constexpr int kKickValues = static_cast<int>(sizeof(Kick) / sizeof(double));
   enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
   enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
+  // The gain of a half step Δt/2 = h for the particle's current β and mass m.
+  static void set_gain(StepData& s, double m, double h);
 
   void handshake();
   // Setup of a run resumed from a restart file at the step it was written: the stored F_o and
@@ -93,6 +120,8 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void use_stored_forces();
   void drag_step(bool left_half, bool right_half);
   void both_halves_step();  // drag_step's two halves in one pass, inside a coupling step
+  // One analytic half step of every particle of the group, from `velocity` under `force`
+  // (3 per local atom): updates velocity and the impulses.
   void half_step(const std::vector<double>& force, std::vector<double>& velocity);
   void exchange_state(const std::vector<double>& velocity);
   void send_momentum();
@@ -145,6 +174,8 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   double total_impulse_[3] = {0.0, 0.0, 0.0};  // this rank's share, all steps so far
 
   double** data_ = nullptr;
+  std::vector<StepData> step_;  // per atom (nmax)
+  std::vector<Kick> kick_;      // per atom (nmax)
   // Per-step buffers, members so that their storage is reused from step to step.
   std::vector<double> v0_, vel_, force_, v_left_;  // drag_step: 3 per local atom
   std::vector<int> local_;                         // exchange_state: local index per particle
