@@ -49,6 +49,14 @@ double quadrant_area(double a, double b, double r) {
   return area;
 }
 
+// Area of the disc (centre 0, radius r) ∩ {x < a}: Q(a, +∞), one asin where the line cuts the
+// disc (chord_integral(−r, r) = −π r²/4: asin(−1) is −π/2 exactly).
+double half_plane_area(double a, double r) {
+  if (a <= -r) return 0.0;
+  if (a >= r) return M_PI * r * r;
+  return 2.0 * (chord_integral(a, r) + 0.25 * M_PI * r * r);
+}
+
 }  // namespace
 
 double disc_rectangle_overlap_area(double cx, double cy, double r, double xmin, double xmax,
@@ -66,6 +74,12 @@ double disc_rectangle_overlap_area(double cx, double cy, double r, double xmin, 
   if (xmin >= cx + r || xmax <= cx - r || ymin >= cy + r || ymax <= cy - r) return 0.0;
   if (xmin <= cx - r && xmax >= cx + r && ymin <= cy - r && ymax >= cy + r) return M_PI * r * r;
   const double x0 = xmin - cx, x1 = xmax - cx, y0 = ymin - cy, y1 = ymax - cy;
+  // A rectangle that spans the disc in one direction cuts it by its two lines in the other
+  // only (a disc crossing one cell face, most of the crossings of fine particles): the slab
+  // between them, Q(x1, ∞) − Q(x0, ∞), at one asin per line inside the disc instead of the
+  // four quadrants' dozen; slabs of a tiling telescope to π r² as the quadrants do.
+  if (y0 <= -r && y1 >= r) return std::max(half_plane_area(x1, r) - half_plane_area(x0, r), 0.0);
+  if (x0 <= -r && x1 >= r) return std::max(half_plane_area(y1, r) - half_plane_area(y0, r), 0.0);
   const double area = quadrant_area(x1, y1, r) - quadrant_area(x0, y1, r) -
                       quadrant_area(x1, y0, r) + quadrant_area(x0, y0, r);
   return std::max(area, 0.0);  // rounding can leave −1e−20 on slivers

@@ -275,6 +275,33 @@ void particleMeshCoupling::candidateCells
 }
 
 
+label particleMeshCoupling::gridCellHolding
+(
+    const point& lo,
+    const point& hi
+) const
+{
+    if (!grid_) return -1;
+    const int dims = quasi2D_ ? 2 : 3;
+    label idx[3] = {0, 0, 0}, n[3] = {1, 1, 1};
+    for (int k = 0; k < dims; ++k)
+    {
+        const std::vector<scalar>& e = edges_[k];
+        n[k] = label(e.size()) - 1;
+        // The slot from evenly spaced edges, then the exact test against its own edges: the
+        // box lies in [e_i, e_i+1], so no other slot passes candidateCells' overlap test
+        // (e_j+1 > lo and e_j < hi). Anything else (an edge nearer than the guess, the box
+        // across an edge or outside the mesh, a non-finite position) is left to candidateCells.
+        const scalar g = (lo[k] - e[0])/gridStep_[k];
+        if (!(g >= 0 && g < scalar(n[k]))) return -1;
+        const label i = label(g);
+        if (!(e[i] <= lo[k] && hi[k] <= e[i + 1])) return -1;
+        idx[k] = i;
+    }
+    return gridCell_[(idx[2]*n[1] + idx[1])*n[0] + idx[0]];
+}
+
+
 label particleMeshCoupling::containingCell
 (
     const point& p,
@@ -327,6 +354,16 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
         const scalar d = particles.diameter[i];
         const scalar r = 0.5*d;
         diameter_[i] = d;
+        // Most particles of a fine-particle case lie inside one cell (54 µm in 250 µm cells:
+        // 61 %): their one weight is exactly 1 (a/a of the overlap area, or of the sample
+        // count), found without the geometry.
+        const label inside = gridCellHolding(x - vector(r, r, r), x + vector(r, r, r));
+        if (inside >= 0)
+        {
+            cell_.append(inside);
+            weight_.append(1.0);
+            continue;
+        }
         candidateCells(x - vector(r, r, r), x + vector(r, r, r), cand);
         if (quasi2D_)
         {

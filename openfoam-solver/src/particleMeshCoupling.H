@@ -132,6 +132,9 @@ private:
     void candidateCells(const point& lo, const point& hi, DynamicList<label>& cells) const;
     //- Cell among `cand` that holds p, or -1.
     label containingCell(const point& p, const DynamicList<label>& cand) const;
+    // On a grid: the cell whose box holds the box [lo, hi] whole (a particle that overlaps
+    // that cell only: its weight there is 1 whatever the overlap geometry), or -1.
+    label gridCellHolding(const point& lo, const point& hi) const;
 
     //- Per-particle sums over processes (both modes), in place.
     void combine(scalar* values, label n, int width) const;
