@@ -97,6 +97,9 @@ def make_case(work, name, setting, nsteps, seed, coupled):
     os.makedirs(os.path.join(case, "post"))
     sub(os.path.join(case, "system", "fvSolution"), r"(?s)solvers\s*\{.*?\n\}",
         "solvers\n{\n    " + SETTINGS[setting][1] + "\n}")
+    # Every gas step's solver lines are read from the log (parse_log): log every step.
+    with open(os.path.join(case, "constant", "pcddProperties"), "a") as f:
+        f.write("\nlogInterval 1;\n")
     control = os.path.join(case, "system", "controlDict")
     sub(control, r"(?m)^endTime\s+[^;]*;", f"endTime         {nsteps * DT_DEM!r};")
     # Two gas writes: half time and the end (alpha change per step, outputs).

@@ -9,6 +9,7 @@
         contErr.weightedAverage(mesh.V()).value();
     cumulativeContErr += globalContErr;
 
+    if (logStep)
     Info<< "time step continuity errors : sum local = " << sumLocalContErr
         << ", global = " << globalContErr
         << ", cumulative = " << cumulativeContErr

@@ -37,6 +37,9 @@ bool seriesResistance = true;
     Info<< "pcddFoam: momentum interpolation " << mi << endl;
 }
 
+// The log's interval: read with the other entries, before anything is written.
+#include "createLogControl.H"
+
 std::unique_ptr<pcdd::foam::ParticleSource> particleSource;
 bool socketSource = false;
 bool inProcessSource = false;

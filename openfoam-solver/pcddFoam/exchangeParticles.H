@@ -35,6 +35,7 @@ if (particleSource)
         cumulativeGasLoss += gasLoss;
         cumulativeParticleImpulse += particleImpulse;
         const vector difference = cumulativeGasLoss - cumulativeParticleImpulse;
+        if (logStep)
         Info<< "pcddFoam: momentum exchange: gas lost " << gasLoss
             << " N s, particles received " << particleImpulse
             << " N s; cumulative difference " << difference

@@ -73,19 +73,23 @@ int main(int argc, char *argv[])
     const auto gasStep = [&]()
     {
         #include "readTimeControls.H"
-        #include "CourantNo.H"
+        #include "logStep.H"
+        #include "gasCourantNo.H"
         #include "setDeltaT.H"
 
         ++runTime;
 
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        if (logStep)
+        {
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+        }
 
         laminarTransport.correct();
 
         #include "updateParticles.H"
 
         // --- Pressure-velocity PIMPLE corrector loop
-        while (pimple.loop())
+        while (quietUnlessLogged([&] { return pimple.loop(); }))
         {
             #include "UEqn.H"
 
@@ -109,7 +113,10 @@ int main(int argc, char *argv[])
 
         runTime.write();
 
-        runTime.printExecutionTime(Info);
+        if (logStep)
+        {
+            runTime.printExecutionTime(Info);
+        }
     };
 
     Info<< "\nStarting time loop\n" << endl;

@@ -52,6 +52,7 @@ if (particleSource)
     const vector sumCells = sumNet + correctionReturned/runTime.deltaTValue();
     const vector sumDeposited = gSum(fd);
 
+    if (logStep)
     Info<< "pcddFoam: drag sum over particles " << sumParticles
         << " N, in the momentum equation " << sumCells
         << " N, deposited " << sumDeposited << " N" << nl

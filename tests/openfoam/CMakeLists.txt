@@ -12,6 +12,7 @@ set(_pcdd_of_checks
   bed2D_Ergun             # quasi-2D bed (2D -> 3D porosity convention) vs Ergun
   bed2D_kernel            # drag fed the kernel porosity = hand computation
   randomBed_conservation  # drag sums, solid volume, gas flux in = out
+  log_interval            # logInterval 3: the every-step log's blocks of the logged steps, same fields
   randomBed_parallel      # mpirun -np 2 = serial (quasi-2D)
   randomBed3D_parallel    # mpirun -np 2 = serial (3D, sampled overlaps)
 )
@@ -20,6 +21,7 @@ set(_pcdd_of_bad
   unknownDragLaw missingDragModel missingSlabThickness negativeSlabThickness
   badParticleSourceType missingParticleFile badParticleColumns badParticleNumber
   negativeDiameter badPorosityOption missingRho badMomentumInterpolation alphaMinOutOfRange
+  logIntervalZero
   kernelPorosityWithoutH kernelPorosityLambdaAndFill kernelNegativeH
 )
 foreach(bad IN LISTS _pcdd_of_bad)

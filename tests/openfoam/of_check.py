@@ -426,6 +426,47 @@ def check_random_bed_conservation():
     print("PASS")
 
 
+def _log_blocks(text):
+    """{time name: that step's log block} of a pcddFoam log ("Time = " to the next one)."""
+    parts = re.split(r"(?m)^Time = (\S+)$", text)
+    return {parts[i]: parts[i + 1].split("ExecutionTime")[0] for i in range(1, len(parts) - 1, 2)}
+
+
+def check_log_interval():
+    """pcddProperties logInterval 3 against logInterval 1 (OpenFOAM's usual every-step log) on
+    the random bed: the same fields bit for bit, and log blocks exactly for the first step,
+    every third one after it and the last, each one the every-step log's block of that step."""
+    runs = {}
+    for every in (1, 3):
+        c, _ = _random_bed_case("bed2D_log%d" % every)
+        with open(os.path.join(c, "constant", "pcddProperties"), "a") as f:
+            f.write("\nlogInterval %d;\n" % every)
+        _, out = solver(c)
+        runs[every] = (c, out)
+    (c1, out1), (c3, out3) = runs[1], runs[3]
+    t = latest_time(c1)
+    for field in ("U", "p", "alpha"):
+        a = open(os.path.join(c1, t, field)).read()
+        b = open(os.path.join(c3, t, field)).read()
+        if a != b:
+            fail("field %s at %s differs between logInterval 1 and 3" % (field, t))
+    every_step, logged = _log_blocks(out1), _log_blocks(out3)
+    steps = list(every_step)
+    expected = [steps[k] for k in range(len(steps)) if k % 3 == 0 or k == len(steps) - 1]
+    print("steps %d, logged with logInterval 3: %s" % (len(steps), " ".join(logged)))
+    if len(steps) < 7:
+        fail("the case runs only %d gas steps: too few to tell an interval" % len(steps))
+    if list(logged) != expected:
+        fail("logInterval 3 logged steps %s, expected %s" % (list(logged), expected))
+    for name in expected:
+        if logged[name] != every_step[name]:
+            fail("the log block of step %s differs from the every-step log's" % name)
+    if "Solving for p" not in logged[expected[-1]]:
+        fail("the last step's block has no solver lines")
+    print("log sizes: every step %d bytes, every third %d bytes" % (len(out1), len(out3)))
+    print("PASS")
+
+
 def check_random_bed_parallel():
     s, _ = _random_bed_case("bed2D_serial")
     p, _ = _random_bed_case("bed2D_parallel")
@@ -515,6 +556,9 @@ BAD = {
                                  ["momentumInterpolation", "cubic", "seriesResistance linear"]),
     "alphaMinOutOfRange": ("pcddProperties", "dragModel SchillerNaumann;",
                            "dragModel SchillerNaumann; alphaMin 1.5;", ["alphaMin", "(0, 1)"]),
+    "logIntervalZero": ("pcddProperties", "dragModel SchillerNaumann;",
+                        "dragModel SchillerNaumann; logInterval 0;",
+                        ["logInterval", "positive number of gas steps", "got 0"]),
     "missingRho": ("transportProperties", "rho             1.28;", "",
                    ["rho", "transportProperties"]),
 }
@@ -566,6 +610,7 @@ CHECKS = {
     "bed2D_Ergun": check_bed2d_ergun,
     "bed2D_kernel": check_bed2d_kernel,
     "randomBed_conservation": check_random_bed_conservation,
+    "log_interval": check_log_interval,
     "randomBed_parallel": check_random_bed_parallel,
     "randomBed3D_parallel": check_random_bed3d_parallel,
 }
