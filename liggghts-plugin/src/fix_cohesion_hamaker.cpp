@@ -47,6 +47,12 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
+// Steps per contact time at which the DEM-only contact check warns (core's 20 steps per
+// contact, pcdd::kDefaultStepsPerTimeScale) and stops (5): fix coupling/pcdd's check (a),
+// whose file holds the same two numbers (liggghts-plugin/doc/fix_coupling_pcdd.txt).
+constexpr double kContactAdvisedStepsPerTimeScale = 20.0;
+constexpr double kContactStopStepsPerTimeScale = 5.0;
+
 std::string g6(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -236,6 +242,10 @@ bool FixCohesionHamaker::coupled_run() const {
 // as much as in coupled ones: the same time scale (coupling_startup_checks.cpp) and the same
 // limits as fix coupling/pcdd's start-up check (b). In a coupled run that fix checks it (after
 // its handshake, telling the CFD side why it stops), so it is not checked twice here.
+// The contact time likewise (fix coupling/pcdd's check (a), same time scale and limits): in a
+// DEM-only run nothing else compares the step with it, and a step beyond t_c/5 makes a collision
+// gain energy (doc/stability.md). Only when this fix acts (some Hamaker constant > 0): with all
+// of them 0 it does nothing at all, as documented.
 void FixCohesionHamaker::check_dem_step() {
   if (check_mode_ == CheckMode::off || update->dt == checked_dt_ || atom->natoms == 0) return;
   if (coupled_run()) {
@@ -248,42 +258,55 @@ void FixCohesionHamaker::check_dem_step() {
   const TimeScale vdw = vdw_time_scale_at_h0(lmp, *this);
   if (!vdw.available) return;  // every Hamaker constant 0: no attraction to resolve
   checked_dt_ = update->dt;
-  compare_dem_step(vdw);
+  bool found = false;
+  const TimeScale contact = contact_time_scale(lmp, characteristic_velocity(lmp, 1.0, found));
+  if (contact.available)
+    compare_dem_step(contact, "contact time", "t_c", kContactAdvisedStepsPerTimeScale,
+                     kContactStopStepsPerTimeScale,
+                     "fewer than 5 steps per contact: the contact force is sampled too coarsely "
+                     "and explicit integration nears its stability bound t_c/1.57");
+  else if (comm->me == 0) {
+    const std::string line = std::string(kStyle) + ": check contact time: " + contact.note;
+    if (screen) fprintf(screen, "%s\n", line.c_str());
+    if (logfile) fprintf(logfile, "%s\n", line.c_str());
+  }
+  compare_dem_step(vdw, "van der Waals time scale at H0", "t_vdW", kVdwAdvisedStepsPerTimeScale,
+                   kVdwStopStepsPerTimeScale,
+                   "omega dt > 2 with omega = pi/t_vdW: the snap-in under the attraction at H0 "
+                   "is not resolved");
 }
 
 // The check line, then an ERROR beyond the stop limit (check error) or a WARNING beyond the
 // advised one, in fix coupling/pcdd's words (tests match them in both).
-void FixCohesionHamaker::compare_dem_step(const TimeScale& vdw) {
-  const double dt = update->dt, steps = vdw.value / dt;
-  const double advised = vdw.value / kVdwAdvisedStepsPerTimeScale;
-  const double stop = vdw.value / kVdwStopStepsPerTimeScale;
-  const std::string line = std::string(kStyle) + ": check van der Waals time scale at H0: t_vdW = " +
-                           g10(vdw.value) + " s (" + vdw.what + "); DEM step " + g6(dt) +
-                           " s = t_vdW/" + g6(steps) + " (advised <= t_vdW/" +
-                           g6(kVdwAdvisedStepsPerTimeScale) + " = " + g6(advised) +
-                           " s, stop limit t_vdW/" + g6(kVdwStopStepsPerTimeScale) + " = " +
-                           g6(stop) + " s)";
+void FixCohesionHamaker::compare_dem_step(const TimeScale& scale, const std::string& limit,
+                                          const std::string& symbol, double advised_steps,
+                                          double stop_steps, const std::string& why) {
+  const double dt = update->dt, steps = scale.value / dt;
+  const double advised = scale.value / advised_steps;
+  const double stop = scale.value / stop_steps;
+  const std::string line = std::string(kStyle) + ": check " + limit + ": " + symbol + " = " +
+                           g10(scale.value) + " s (" + scale.what + "); DEM step " + g6(dt) +
+                           " s = " + symbol + "/" + g6(steps) + " (advised <= " + symbol + "/" +
+                           g6(advised_steps) + " = " + g6(advised) + " s, stop limit " + symbol +
+                           "/" + g6(stop_steps) + " = " + g6(stop) + " s)";
   if (comm->me == 0) {
     if (screen) fprintf(screen, "%s\n", line.c_str());
     if (logfile) fprintf(logfile, "%s\n", line.c_str());
   }
-  const std::string why = "omega dt > 2 with omega = pi/t_vdW: the snap-in under the attraction "
-                          "at H0 is not resolved";
-  if (steps < kVdwStopStepsPerTimeScale && check_mode_ == CheckMode::error)
+  if (steps < stop_steps && check_mode_ == CheckMode::error)
     fatal(error, std::string(kStyle) + ": the DEM step " + g6(dt) +
-                     " s exceeds the stop limit of the van der Waals time scale at H0, t_vdW/" +
-                     g6(kVdwStopStepsPerTimeScale) + " = " + g6(stop) + " s (t_vdW = " +
-                     g6(vdw.value) + " s, " + why + "); the largest safe DEM step is " +
+                     " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
+                     g6(stop_steps) + " = " + g6(stop) + " s (" + symbol + " = " +
+                     g6(scale.value) + " s, " + why + "); the largest safe DEM step is " +
                      g6(stop) + " s (advised " + g6(advised) +
                      " s): reduce the timestep, or use keyword 'check warn' to run anyway");
-  if (steps < kVdwAdvisedStepsPerTimeScale && comm->me == 0) {
+  if (steps < advised_steps && comm->me == 0) {
     std::string text = std::string(kStyle) + ": the DEM step " + g6(dt) +
-                       " s exceeds the advised limit of the van der Waals time scale at H0, "
-                       "t_vdW/" + g6(kVdwAdvisedStepsPerTimeScale) + " = " + g6(advised) +
-                       " s (t_vdW = " + g6(vdw.value) + " s is resolved by " + g6(steps) +
-                       " steps)";
-    if (steps < kVdwStopStepsPerTimeScale)
-      text += ", and its stop limit t_vdW/" + g6(kVdwStopStepsPerTimeScale) + " = " + g6(stop) +
+                       " s exceeds the advised limit of the " + limit + ", " + symbol + "/" +
+                       g6(advised_steps) + " = " + g6(advised) + " s (" + symbol + " = " +
+                       g6(scale.value) + " s is resolved by " + g6(steps) + " steps)";
+    if (steps < stop_steps)
+      text += ", and its stop limit " + symbol + "/" + g6(stop_steps) + " = " + g6(stop) +
               " s (" + why + ")";
     error->warning(FLERR, text.c_str());
   }

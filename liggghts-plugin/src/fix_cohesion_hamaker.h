@@ -9,8 +9,8 @@
 // particle–wall constants are given per wall; a mesh wall (fix mesh/surface) acts through the
 // nearest point of its triangles. Doc: liggghts-plugin/doc/fix_cohesion_hamaker.txt
 //
-// Checks (any run): the DEM step against the vdW time scale at H0 at setup (keyword 'check';
-// in a coupled run fix coupling/pcdd makes this check), non-finite positions at every step,
+// Checks (any run): the DEM step against the vdW time scale at H0 and the contact time at setup
+// (keyword 'check'; in a coupled run fix coupling/pcdd makes them), non-finite positions at every step,
 // particles lost by LIGGGHTS (particle_state_checks.hpp).
 //
 // Outputs: per-atom array f_ID[1] = |F_vdW| on the particle, f_ID[2] = number of cohesive
@@ -81,7 +81,10 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   void grow_per_atom();
   void read_hamaker_constants();
   void check_dem_step();
-  void compare_dem_step(const TimeScale& vdw);
+  // The check line, then an ERROR beyond the stop limit (check error) or a WARNING beyond the
+  // advised one, for one time scale (limit: its name in the messages, symbol: t_c or t_vdW).
+  void compare_dem_step(const TimeScale& scale, const std::string& limit, const std::string& symbol,
+                        double advised_steps, double stop_steps, const std::string& why);
   bool coupled_run() const;  // a fix coupling/pcdd is defined: it checks the DEM step
 
   double h0_ = 0.4e-9;
@@ -92,9 +95,9 @@ class FixCohesionHamaker : public LAMMPS_NS::Fix {
   bool any_pair_ = false;                    // some A_ij > 0
   LAMMPS_NS::Pair* pair_ = nullptr;
 
-  // DEM step vs the vdW time scale at H0: error (default) stops beyond the stop limit, warn
-  // only warns, off does not check. Checked at the setup of each run whose step differs from
-  // the last checked one (runs before any particle exists are not checked).
+  // DEM step vs the vdW time scale at H0 and the contact time: error (default) stops beyond the
+  // stop limit, warn only warns, off does not check. Checked at the setup of each run whose step
+  // differs from the last checked one (runs before any particle exists are not checked).
   enum class CheckMode { off, warn, error };
   CheckMode check_mode_ = CheckMode::error;
   double checked_dt_ = -1.0;

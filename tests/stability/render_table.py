@@ -142,12 +142,11 @@ def main():
                   "being rewritten); fix cohesion/hamaker, the other fix with this check, defaults to "
                   "'check error'.",
                   "",
-                  "**DEM-only runs have no contact-time check.** fix cohesion/hamaker checks the step "
-                  "against t_vdW in a DEM-only run, but nothing in pcdd's styles compares it with the "
-                  "contact time without fix coupling/pcdd (the contact rows above are coupled runs "
-                  "for that reason).",
-                  "",
-                  "**Fixed with this matrix:** pcddFoam stopped with `FOAM FATAL ERROR: drag law ..., "
+                  "**Fixed with this matrix:** DEM-only runs had no contact-time check (fix "
+                  "cohesion/hamaker checked the step against t_vdW only): it now also checks the "
+                  "contact time, with fix coupling/pcdd's time scale and limits and its own default "
+                  "'check error' (the 'DEM only' rows; liggghts-plugin/src/fix_cohesion_hamaker.cpp); "
+                  "a DEM-only run without any pcdd fix has only stock LIGGGHTS' checks. pcddFoam stopped with `FOAM FATAL ERROR: drag law ..., "
                   "particle N: porosity: must lie in (0, 1], got 0` when a particle overlapped no "
                   "cell of the mesh (it had left it, or the DEM box is larger), right after warning "
                   "that such particles' drag is lost (inlet / particles leaving the gas mesh): they "

@@ -369,7 +369,8 @@ def finite_rows(rows, keys):
 
 # ---- groups ------------------------------------------------------------------------------
 
-def collision(work, name, kn, dt, d1=D, d2=D, n_cpl=10, cpl_extra="", coupled=True, v=0.05):
+def collision(work, name, kn, dt, d1=D, d2=D, n_cpl=10, cpl_extra="", coupled=True, v=0.05,
+              fixes=(), hamaker=0.0):
     """Head-on collision of two spheres along x, no gravity, restitution E_REST (damping from
     the formula above for the pair's m_eff), gas at rest (uniform_gas_peer, riser gas)."""
     m1, m2 = mass(d1), mass(d2)
@@ -387,7 +388,7 @@ def collision(work, name, kn, dt, d1=D, d2=D, n_cpl=10, cpl_extra="", coupled=Tr
     parts = [(x1, 0.0, 0.0, d1, v1, 0.0, 0.0), (x2, 0.0, 0.0, d2, v2, 0.0, 0.0)]
     kw = dict(particles=parts, dt=dt, nsteps=nsteps, kn=kn,
               gamma=damping_for_restitution(kn, m_eff), box=(-2e-3, 2e-3, -1e-3, 1e-3, -1e-3, 1e-3),
-              skin=max(d1, d2))
+              skin=max(d1, d2), fixes=fixes, hamaker=hamaker)
     if coupled:
         r = run_coupled(work, name, [], n_cpl, cpl_extra=cpl_extra, **kw)
     else:
@@ -469,6 +470,15 @@ def contact_case(group, case, params, kn, dt, stop):
     record(group, case, params + ", check error", "stops",
            ("stops: " if ok else "fails: ") + f"t_c = {r['tc']:.4g} s = {steps:.3g} steps", e,
            checks, default=default)
+    # DEM only, with fix cohesion/hamaker (A 1e-20 J): its own check of the contact time.
+    r3 = collision(work, name + "_dem_only", kn, dt, coupled=False, hamaker=1e-20,
+                   fixes=["fix vdw all cohesion/hamaker s_max 1e-6"])
+    checks, e = stop_checks(r3, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5,
+                            "contact time")
+    ok = all(p for _, p in checks)
+    record(group, case + ", DEM only", params.replace("coupled (gas at rest)", "").replace(", coupled", "")
+           + ", DEM only, fix cohesion/hamaker (A 1e-20 J, default check error)", "stops",
+           ("stops: " if ok else "fails: ") + f"t_c = {r['tc']:.4g} s = {steps:.3g} steps", e, checks)
 
 
 def group_contact():
