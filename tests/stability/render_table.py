@@ -154,6 +154,11 @@ def main():
                   "no Courant-number check at its fixed step: pcddFoam now stops at the start above "
                   "maxCourant (inlet group; openfoam-solver/pcddFoam/courantCheck.H).",
                   "",
+                  "**Reporting:** pcddFoam's line 'solid volume of particles ..., from the porosity "
+                  "field ...' gives the deposited volume before the alphaMin clamp, so the two agree "
+                  "also where the clamp removed solid (inlet / alphaMin clamp); the clamp shows only "
+                  "in the count of clamped cells.",
+                  "",
                   "**Accuracy, not stability:** the restitution of a contact resolved by N steps "
                   "drifts upwards as N falls (the e column of the timestep group: 0.5 is set); the "
                   "restitution is checked (2 %) only where N >= 50. A 50 % initial overlap at "

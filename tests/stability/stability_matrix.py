@@ -476,8 +476,9 @@ def contact_case(group, case, params, kn, dt, stop):
     checks, e = stop_checks(r3, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5,
                             "contact time")
     ok = all(p for _, p in checks)
-    record(group, case + ", DEM only", params.replace("coupled (gas at rest)", "").replace(", coupled", "")
-           + ", DEM only, fix cohesion/hamaker (A 1e-20 J, default check error)", "stops",
+    dem_params = params.replace(", coupled (gas at rest)", "").replace(", coupled", "")
+    record(group, case + ", DEM only", dem_params +
+           ", DEM only, fix cohesion/hamaker (A 1e-20 J, default check error)", "stops",
            ("stops: " if ok else "fails: ") + f"t_c = {r['tc']:.4g} s = {steps:.3g} steps", e, checks)
 
 
@@ -1049,7 +1050,7 @@ def foam_case(case_dir, **values):
 
 
 def run_foam_coupled(work, name, u_in, dt_cfd, n_cpl, n_intervals, particles, dem_box, u0,
-                     extra=""):
+                     extra="", gravity=G):
     """pcddFoam (socket source) on the 2 x 2 x 10 mm column with inlet u_in and initial gas
     velocity u0 (along z), and pcdd-liggghts with the given particles (if pcddFoam gets as far
     as listening)."""
@@ -1075,7 +1076,7 @@ def run_foam_coupled(work, name, u_in, dt_cfd, n_cpl, n_intervals, particles, de
     if foam.poll() is None and os.path.exists(ep_file):
         endpoint = open(ep_file).read().strip()
         kw = dict(particles=particles, dt=dt_cfd / n_cpl, nsteps=n_cpl * n_intervals, kn=1e-7,
-                  box=dem_box, gravity=G, skin=1e-3, thermo_every=n_cpl,
+                  box=dem_box, gravity=gravity, skin=1e-3, thermo_every=n_cpl,
                   late_fixes=[coupling_fix(endpoint, "drag_law SchillerNaumann")],
                   thermo_extra="f_cpl[1] f_cpl[2] f_cpl[3] f_cpl[4]")
         r = run_dem(case, "dem", **kw)
@@ -1168,6 +1169,39 @@ def group_inlet():
     record("inlet", "particles leaving the gas mesh", "the 1.7 m/s column, DEM box 10 mm higher than "
            "the mesh: one particle leaves through the outlet, one outside from the start", "runs",
            ("runs: " if ok else "fails: ") + summary, warn or foam_fatal(r["foam_out"]), checks)
+    # The gas side's porosity clamp: 8 spheres of 0.45 mm around a cell corner give cell
+    # porosities near 0.6; with alphaMin 0.7 the clamp fires in the cells they fill.
+    dp = 0.45e-3
+    a = 0.46e-3
+    parts = [(1e-3 + i * a, 1e-3 + j * a, 5e-3 + k * a, dp, 0.0, 0.0, 0.0)
+             for i in (-0.5, 0.5) for j in (-0.5, 0.5) for k in (-0.5, 0.5)]
+    r = run_foam_coupled(ARGS.work, "cell_clamp", 0.1, dt_cfd, n_cpl, n_int, parts,
+                         (0.0, 2e-3, 0.0, 2e-3, 0.0, 10e-3), 0.1, extra="alphaMin 0.7;", gravity=0.0)
+    out_lines = [l.strip() for l in r["foam_out"].splitlines()]
+    clamp_lines = [l for l in out_lines if l.startswith("pcddFoam: porosity clamped to alphaMin")]
+    counts = [int(number_after(l, " in ")) for l in clamp_lines]
+    vol = [number_after(l, "solid volume of particles") for l in out_lines if "solid volume of particles" in l]
+    vol_ref = 8 * mass(dp, 1.0)
+    rows = r["rows"]
+    checks = [("both programs exit 0", r["foam_rc"] == 0 and r["rc"] == 0),
+              (f"the clamp fires and is reported every gas step: {len(clamp_lines)} lines for "
+               f"{n_int} steps, cells clamped {sorted(set(counts))}",
+               len(clamp_lines) == n_int and all(c > 0 for c in counts)),
+              (f"solid volume of the particles as reported {vol[0] if vol else float('nan'):.6g} m^3 "
+               f"vs 8 pi d^3/6 = {vol_ref:.6g} m^3 (1e-9)", bool(vol) and rel(vol[0], vol_ref) <= 1e-9)]
+    fin = bool(rows) and finite_rows(rows, ("vz1", "vz2", "kin"))
+    checks.append(("drag finite: every value finite", fin))
+    if fin:
+        vz = [row["vz1"] for row in rows]
+        checks.append((f"particle 1 accelerates towards the gas velocity without overshoot: v_z "
+                       f"{vz[1]:.4g} .. {vz[-1]:.4g} m/s, increasing, below 0.1 m/s",
+                       all(b > a_ for a_, b in zip(vz, vz[1:])) and vz[-1] < 0.1))
+    ok = all(p for _, p in checks)
+    record("inlet", "cell porosity towards packing (alphaMin clamp)", "the 0.1 m/s column with 8 "
+           "spheres of 0.45 mm around a cell corner (cell porosity ~0.6), alphaMin 0.7, "
+           "Schiller-Naumann on the cell porosity, no gravity", "runs",
+           ("runs: " if ok else "fails: ") + f"clamped in {max(counts) if counts else 0} cells each step, "
+           "drag finite", clamp_lines[0] if clamp_lines else "", checks)
     # The limit itself is a setting: a value that is not a positive number is refused.
     r = run_foam_coupled(ARGS.work, "maxCourant_negative", 1.7, dt_cfd, n_cpl, n_int,
                          [(1e-3, 1e-3, 5e-3, D, 0.0, 0.0, 0.0)], (0.0, 2e-3, 0.0, 2e-3, 0.0, 10e-3),
