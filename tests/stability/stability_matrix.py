@@ -376,14 +376,12 @@ def collision(work, name, kn, dt, d1=D, d2=D, n_cpl=10, cpl_extra="", coupled=Tr
     m1, m2 = mass(d1), mass(d2)
     m_eff = m1 * m2 / (m1 + m2)
     tc = contact_time(kn, m_eff)
-    gap = 2.0 * v * 2.0 * dt
     # The lighter particle moves, the heavier one comes at it with the opposite momentum:
     # total momentum 0.
     v1, v2 = v, -v * m1 / m2
     gap = (v1 - v2) * 2.0 * dt
     nsteps = max(40, int(math.ceil((2.0 * dt + 4.0 * tc) / dt)))
     nsteps = int(math.ceil(nsteps / n_cpl) * n_cpl)
-    half = 0.5 * (d1 + d2) / 2.0
     x1, x2 = -(d1 / 2 + gap / 2), d2 / 2 + gap / 2
     parts = [(x1, 0.0, 0.0, d1, v1, 0.0, 0.0), (x2, 0.0, 0.0, d2, v2, 0.0, 0.0)]
     kw = dict(particles=parts, dt=dt, nsteps=nsteps, kn=kn,
@@ -425,7 +423,7 @@ def collision_checks(r, want_restitution):
     return checks, summary
 
 
-def stop_checks(r, limit_text, symbol, value, stop_steps, what):
+def stop_checks(r, limit_text, symbol, value, stop_steps):
     """An ERROR at the start naming the limit, the time scale and the largest safe step."""
     e = first(r["errors"], limit_text)
     v = number_after(e, f"{symbol} = ")
@@ -440,7 +438,7 @@ def stop_checks(r, limit_text, symbol, value, stop_steps, what):
              f"{value / stop_steps:.6g} s (1e-5)", rel(safe, value / stop_steps) <= 1e-5)], e
 
 
-def default_summary(r, what="contact time"):
+def default_summary(r):
     w = first(r["warnings"], "stop limit")
     if r["rc"] != 0:
         return f"stops (exit {r['rc']}): {short(first(r['errors']) or r['out'][-300:], 200)}"
@@ -464,8 +462,7 @@ def contact_case(group, case, params, kn, dt, stop):
         return
     default = default_summary(r)
     r2 = collision(work, name + "_check_error", kn, dt, cpl_extra="check error")
-    checks, e = stop_checks(r2, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5,
-                            "contact time")
+    checks, e = stop_checks(r2, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5)
     ok = all(p for _, p in checks)
     record(group, case, params + ", check error", "stops",
            ("stops: " if ok else "fails: ") + f"t_c = {r['tc']:.4g} s = {steps:.3g} steps", e,
@@ -473,8 +470,7 @@ def contact_case(group, case, params, kn, dt, stop):
     # DEM only, with fix cohesion/hamaker (A 1e-20 J): its own check of the contact time.
     r3 = collision(work, name + "_dem_only", kn, dt, coupled=False, hamaker=1e-20,
                    fixes=["fix vdw all cohesion/hamaker s_max 1e-6"])
-    checks, e = stop_checks(r3, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5,
-                            "contact time")
+    checks, e = stop_checks(r3, "exceeds the stop limit of the contact time", "t_c", r["tc"], 5)
     ok = all(p for _, p in checks)
     dem_params = params.replace(", coupled (gas at rest)", "").replace(", coupled", "")
     record(group, case + ", DEM only", dem_params +
@@ -487,7 +483,7 @@ def group_contact():
     m_eff = mass(D) / 2
     for kn in (10.0, 1e3, 1e4, 1e5, 1e7):
         tc = contact_time(kn, m_eff)
-        contact_case("contact", f"kn {kn:g} N/m", f"d 54 um, dt_DEM 1e-7 s, e 0.5, coupled (gas at rest)",
+        contact_case("contact", f"kn {kn:g} N/m", "d 54 um, dt_DEM 1e-7 s, e 0.5, coupled (gas at rest)",
                      kn, dt, stop=tc / dt < 5)
     group_hertz()
 
@@ -807,7 +803,7 @@ def group_hamaker():
                   f"(dt = t_vdW/{tv / dt:.3g}), gravity, e 0.5")
         if tv / dt < PI / 2:
             checks, e = stop_checks(r, "exceeds the stop limit of the van der Waals time scale at H0",
-                                    "t_vdW", tv, PI / 2, "vdW")
+                                    "t_vdW", tv, PI / 2)
             ok = all(p for _, p in checks)
             record("hamaker", case, params, "stops", ("stops: " if ok else "fails: ") +
                    f"dt = t_vdW/{tv / dt:.3g}", e, checks)
@@ -839,7 +835,7 @@ def group_hamaker():
     name = "coupled_A1e-18_check_error"
     r = run_coupled(os.path.join(ARGS.work, name), name, [], 10, cpl_extra="check error", **kw)
     checks, e = stop_checks(r, "exceeds the stop limit of the van der Waals time scale at H0", "t_vdW",
-                            tv, PI / 2, "vdW")
+                            tv, PI / 2)
     ok = all(p for _, p in checks)
     record("hamaker", "A 1e-18 J, dt 1e-07 s, coupled", "as above, coupled to uniform_gas_peer (gas at "
            "rest), fix coupling/pcdd check error", "stops",
@@ -850,34 +846,33 @@ def agglomerate_checks(r, m):
     """Energy (KE in the centre-of-mass frame + E_vdW + contact springs) and cohesion of the
     three-sphere agglomerate of group_hamaker."""
     s_max = 1e-6
-    if True:
-        rows = r["rows"]
-        checks = [("exit status 0", r["rc"] == 0 and r.get("peer_rc", 0) == 0)]
-        fin = bool(rows) and finite_rows(rows, ("kin", "px", "py", "pz", "vdw", "r12", "r13", "r23"))
-        checks.append(("every value finite", fin))
-        summary = "non-finite"
-        if fin:
-            mt = 3 * m
+    rows = r["rows"]
+    checks = [("exit status 0", r["rc"] == 0 and r.get("peer_rc", 0) == 0)]
+    fin = bool(rows) and finite_rows(rows, ("kin", "px", "py", "pz", "vdw", "r12", "r13", "r23"))
+    checks.append(("every value finite", fin))
+    summary = "non-finite"
+    if fin:
+        mt = 3 * m
 
-            def internal(row):
-                """KE in the centre-of-mass frame + van der Waals energy + the contact springs'
-                energy 1/2 kn (d - r)^2 (gravity acts on the centre of mass only)."""
-                ke = row["kin"] - (row["px"] ** 2 + row["py"] ** 2 + row["pz"] ** 2) / (2 * mt)
-                el = sum(0.5 * 10.0 * max(0.0, D - row[k]) ** 2 for k in ("r12", "r13", "r23"))
-                return ke + row["vdw"] + el, ke + el
-            e0 = internal(rows[0])[0]
-            scale = max(internal(row)[1] for row in rows)
-            excess = max(internal(row)[0] - e0 for row in rows)
-            checks.append((f"energy bounded: KE (centre-of-mass frame) + E_vdW + contact springs "
-                           f"never above the initial value (damping only takes energy) by more "
-                           f"than 1 % of the largest KE + spring energy (largest excess "
-                           f"{excess / scale:.2e} of it)", excess <= 0.01 * scale))
-            rmax = max(max(row["r12"], row["r13"], row["r23"]) for row in rows)
-            checks.append((f"agglomerate stays together: largest centre distance {rmax / D:.4f} d "
-                           f"(<= (d + s_max)/d = {(D + s_max) / D:.4f})", rmax <= D + s_max))
-            summary = (f"energy excess {excess / scale:.1e} of the largest KE + spring energy, "
-                       f"largest distance {rmax / D:.4f} d")
-        return checks, summary
+        def internal(row):
+            """KE in the centre-of-mass frame + van der Waals energy + the contact springs'
+            energy 1/2 kn (d - r)^2 (gravity acts on the centre of mass only)."""
+            ke = row["kin"] - (row["px"] ** 2 + row["py"] ** 2 + row["pz"] ** 2) / (2 * mt)
+            el = sum(0.5 * 10.0 * max(0.0, D - row[k]) ** 2 for k in ("r12", "r13", "r23"))
+            return ke + row["vdw"] + el, ke + el
+        e0 = internal(rows[0])[0]
+        scale = max(internal(row)[1] for row in rows)
+        excess = max(internal(row)[0] - e0 for row in rows)
+        checks.append((f"energy bounded: KE (centre-of-mass frame) + E_vdW + contact springs "
+                       f"never above the initial value (damping only takes energy) by more "
+                       f"than 1 % of the largest KE + spring energy (largest excess "
+                       f"{excess / scale:.2e} of it)", excess <= 0.01 * scale))
+        rmax = max(max(row["r12"], row["r13"], row["r23"]) for row in rows)
+        checks.append((f"agglomerate stays together: largest centre distance {rmax / D:.4f} d "
+                       f"(<= (d + s_max)/d = {(D + s_max) / D:.4f})", rmax <= D + s_max))
+        summary = (f"energy excess {excess / scale:.1e} of the largest KE + spring energy, "
+                   f"largest distance {rmax / D:.4f} d")
+    return checks, summary
 
 
 def group_overlap():
@@ -919,8 +914,8 @@ def group_overlap():
                         rel(v_end, v_sep) <= 0.02)]
             summary = f"max KE/E0 {ke_max / e_el:.3f}, separation {v_end:.4g} m/s (closed form {v_sep:.4g})"
         ok = all(p for _, p in checks)
-        record("overlap", f"initial overlap {frac * 100:g} %", f"two spheres d 54 um at rest, "
-               f"kn 10 N/m, e 0.5, dt = t_c/50, no gravity, DEM only", "runs",
+        record("overlap", f"initial overlap {frac * 100:g} %", "two spheres d 54 um at rest, "
+               "kn 10 N/m, e 0.5, dt = t_c/50, no gravity, DEM only", "runs",
                ("runs: " if ok else "fails: ") + summary, first(r["warnings"]), checks)
 
 
@@ -1266,7 +1261,7 @@ def group_hertz():
         default = default_summary(r)
         r2 = run_coupled(os.path.join(ARGS.work, name + "_check_error"), name + "_check_error", [], 10,
                          cpl_extra="impact_velocity 0.1 check error", **kw)
-        checks, e = stop_checks(r2, "exceeds the stop limit of the contact time", "t_c", th, 5, "contact time")
+        checks, e = stop_checks(r2, "exceeds the stop limit of the contact time", "t_c", th, 5)
         ok = all(p for _, p in checks)
         record("contact", case, params + ", check error", "stops", ("stops: " if ok else "fails: ") +
                f"t_H = {th:.4g} s = {th / dt:.3g} steps", e, checks, default=default)
