@@ -40,6 +40,10 @@ foreach(entry IN LISTS _groups)
     set_tests_properties(stability.${group} PROPERTIES ENVIRONMENT "${_env}")
   endif()
 endforeach()
+if(TARGET pcddFoam)
+  # One case runs pcddFoam on 2 ranks (mpirun -np 2).
+  set_tests_properties(stability.inlet PROPERTIES PROCESSORS 2)
+endif()
 
 # The table of doc/stability.md rendered from this build's results (into the build folder; copy
 # it to doc/ with render_table.py RESULTS doc/stability.md when the results change).

@@ -1002,6 +1002,8 @@ snGradSchemes { default corrected; }
 }
 PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; momentumPredictor yes; }
 """),
+    "system/decomposeParDict": ("dictionary", "numberOfSubdomains 2;\nmethod simple;\n"
+                                "simpleCoeffs { n (1 1 2); delta 0.001; }\n"),
     "constant/transportProperties": ("dictionary", "transportModel Newtonian;\nrho {rho!r};\nnu {nu!r};\n"),
     "constant/turbulenceProperties": ("dictionary", "simulationType laminar;\n"),
     "constant/g": ("uniformDimensionedVectorField", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n"),
@@ -1045,7 +1047,7 @@ def foam_case(case_dir, **values):
 
 
 def run_foam_coupled(work, name, u_in, dt_cfd, n_cpl, n_intervals, particles, dem_box, u0,
-                     extra="", gravity=G):
+                     extra="", gravity=G, nprocs=1):
     """pcddFoam (socket source) on the 2 x 2 x 10 mm column with inlet u_in and initial gas
     velocity u0 (along z), and pcdd-liggghts with the given particles (if pcddFoam gets as far
     as listening)."""
@@ -1056,8 +1058,15 @@ def run_foam_coupled(work, name, u_in, dt_cfd, n_cpl, n_intervals, particles, de
     rc, out, _ = run(["blockMesh"], case, "blockMesh", timeout=60)
     if rc != 0:
         return dict(foam_rc=rc, foam_out=out, rc=None, rows=[], errors=[], warnings=[], out="")
+    foam_cmd = [ARGS.foam]
+    if nprocs > 1:
+        rc, out, _ = run(["decomposePar"], case, "decomposePar", timeout=60)
+        if rc != 0:
+            return dict(foam_rc=rc, foam_out=out, rc=None, rows=[], errors=[], warnings=[], out="")
+        foam_cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs),
+                    "-x", "OMPI_MCA_btl_vader_single_copy_mechanism=none", ARGS.foam, "-parallel"]
     log = open(os.path.join(case, "log.pcddFoam"), "w")
-    foam = subprocess.Popen(["nice", "timeout", "120", ARGS.foam], cwd=case, stdout=log,
+    foam = subprocess.Popen(["nice", "timeout", "120"] + foam_cmd, cwd=case, stdout=log,
                             stderr=subprocess.STDOUT)
     STARTED.append(foam)
     ep_file = os.path.join(case, "coupling.endpoint")
@@ -1144,26 +1153,29 @@ def group_inlet():
     # Particles leaving the gas mesh (the DEM box reaches 10 mm above it): particle 1 starts
     # inside near the top at 3 m/s upwards and leaves; particle 2 is outside from the start and
     # must fall freely (no gas, no drag: v_z = -g t).
-    r = run_foam_coupled(ARGS.work, "leaving_mesh", 1.7, dt_cfd, n_cpl, n_int,
-                         [(1e-3, 1e-3, 9.6e-3, D, 0.0, 0.0, 3.0), (1e-3, 1e-3, 15e-3, D, 0.0, 0.0, 0.0)],
-                         (0.0, 2e-3, 0.0, 2e-3, 0.0, 20e-3), 1.7)
-    rows = r["rows"]
-    warn = first([l.strip() for l in r["foam_out"].splitlines()], "overlap no cell of the mesh")
-    checks = [("both programs exit 0", r["foam_rc"] == 0 and r["rc"] == 0),
-              ("every value finite", bool(rows) and finite_rows(rows, ("vz1", "z1", "vz2", "z2"))),
-              (f"pcddFoam warns about the particles outside the mesh ('{warn}')", bool(warn))]
-    summary = "no output"
-    if rows and checks[1][1]:
-        free = max(abs(row["vz2"] + G * row["Time"]) for row in rows)
-        checks += [(f"particle 1 has left the mesh: z = {rows[-1]['z1'] * 1e3:.3f} mm (> 10 mm)",
-                    rows[-1]["z1"] > 10e-3 + D / 2),
-                   (f"particle 2 (outside) falls freely: largest |v_z + g t| = {free:.1e} m/s (<= 1e-12)",
-                    free <= 1e-12)]
-        summary = f"particle 1 left at 3 m/s, particle 2 outside falls freely (|v_z + g t| {free:.0e})"
-    ok = all(p for _, p in checks)
-    record("inlet", "particles leaving the gas mesh", "the 1.7 m/s column, DEM box 10 mm higher than "
-           "the mesh: one particle leaves through the outlet, one outside from the start", "runs",
-           ("runs: " if ok else "fails: ") + summary, warn or foam_fatal(r["foam_out"]), checks)
+    for nprocs in (1, 2):
+        r = run_foam_coupled(ARGS.work, f"leaving_mesh_np{nprocs}", 1.7, dt_cfd, n_cpl, n_int,
+                             [(1e-3, 1e-3, 9.6e-3, D, 0.0, 0.0, 3.0), (1e-3, 1e-3, 15e-3, D, 0.0, 0.0, 0.0)],
+                             (0.0, 2e-3, 0.0, 2e-3, 0.0, 20e-3), 1.7, nprocs=nprocs)
+        rows = r["rows"]
+        warn = first([l.strip() for l in r["foam_out"].splitlines()], "overlap no cell of the mesh")
+        checks = [("both programs exit 0", r["foam_rc"] == 0 and r["rc"] == 0),
+                  ("every value finite", bool(rows) and finite_rows(rows, ("vz1", "z1", "vz2", "z2"))),
+                  (f"pcddFoam warns about the particles outside the mesh ('{warn}')", bool(warn))]
+        summary = "no output"
+        if rows and checks[1][1]:
+            free = max(abs(row["vz2"] + G * row["Time"]) for row in rows)
+            checks += [(f"particle 1 has left the mesh: z = {rows[-1]['z1'] * 1e3:.3f} mm (> 10 mm)",
+                        rows[-1]["z1"] > 10e-3 + D / 2),
+                       (f"particle 2 (outside) falls freely: largest |v_z + g t| = {free:.1e} m/s (<= 1e-12)",
+                        free <= 1e-12)]
+            summary = f"particle 1 left at 3 m/s, particle 2 outside falls freely (|v_z + g t| {free:.0e})"
+        ok = all(p for _, p in checks)
+        record("inlet", "particles leaving the gas mesh" + (", gas on 2 ranks" if nprocs > 1 else ""),
+               "the 1.7 m/s column, DEM box 10 mm higher than the mesh: one particle leaves through "
+               "the outlet, one outside from the start" + (", pcddFoam -parallel on 2 ranks (the outlet "
+               "half on the second)" if nprocs > 1 else ""), "runs",
+               ("runs: " if ok else "fails: ") + summary, warn or foam_fatal(r["foam_out"]), checks)
     # The gas side's porosity clamp: 8 spheres of 0.45 mm around a cell corner give cell
     # porosities near 0.6; with alphaMin 0.7 the clamp fires in the cells they fill.
     dp = 0.45e-3
