@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <unordered_map>
 #include <utility>
 
 #include "pcdd/coupling/coupling_error.hpp"
@@ -94,12 +93,10 @@ void SocketParticleSource::receive_state() {
       peer_->receive(s);
       const std::size_t n = s.size();
       ids_.assign(s.id.begin(), s.id.end());
-      // id -> index, also used by receive() to match the reply; a second id is an error.
-      index_.clear();
-      for (std::size_t i = 0; i < n; ++i)
-        if (!index_.emplace(s.id[i], i).second)
-          throw coupling::ProtocolError("particle id " + std::to_string(s.id[i]) +
-                                        " twice in one particle state");
+      // id -> index, also used by await_impulses() to match the reply; a second id is an error.
+      if (const auto twice = index_.build(s.id))
+        throw coupling::ProtocolError("particle id " + std::to_string(*twice) +
+                                      " twice in one particle state");
       packed.resize(1 + kStateFields * n);
       packed[0] = static_cast<double>(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -185,15 +182,16 @@ void SocketParticleSource::await_impulses() {
     try {
       coupling::ExchangedMomentum& m = momentum_;
       peer_->receive(m);
-      const std::unordered_map<std::int64_t, std::size_t>& index = index_;  // of receive_state()
-      // A particle missing from the reply (deleted on the DEM side) received nothing.
+      // A particle missing from the reply (deleted on the DEM side) received nothing. The
+      // reply usually lists the particles in the order of the state (no lookup needed).
       packed.assign(3 * n, 0.0);
       for (std::size_t j = 0; j < m.size(); ++j) {
-        const auto it = index.find(m.id[j]);
-        if (it == index.end())
+        const std::size_t i =
+            j < n && ids_[j] == m.id[j] ? j : index_.find(m.id[j]);  // index_: receive_state()
+        if (i == coupling::IdIndex::npos)
           throw coupling::ProtocolError("momentum for particle id " + std::to_string(m.id[j]) +
                                         ", which was not in the coupling step's state");
-        for (int k = 0; k < 3; ++k) packed[3 * it->second + k] += m.impulse[3 * j + k];
+        for (int k = 0; k < 3; ++k) packed[3 * i + k] += m.impulse[3 * j + k];
       }
     } catch (const coupling::CouplingError& e) {
       fail(e.what());

@@ -1,7 +1,7 @@
 // SocketParticleSource (the gas solver's side of the coupling) against a scripted DEM
 // participant in another thread: ids and per-particle data round-trip, impulses are matched by
-// id whatever their order, a particle missing from the reply received nothing, an unknown id or
-// a changed gas step is an error, and the DEM learns the CFD settings at the handshake; with
+// id whatever their order, a particle missing from the reply received nothing, an unknown id,
+// an id twice in one state or a changed gas step is an error, and the DEM learns the CFD settings at the handshake; with
 // the concurrent scheme the gas data reach the DEM before the gas step is solved.
 #include <gtest/gtest.h>
 
@@ -185,6 +185,30 @@ TEST(SocketParticleSource, UnknownIdInTheReplyIsAnError) {
     EXPECT_NE(std::string(e.what()).find("particle id 42"), std::string::npos) << e.what();
   }
   EXPECT_NE(peer.get().find("particle id 42"), std::string::npos);
+}
+
+TEST(SocketParticleSource, AnIdTwiceInOneStateIsAnErrorOnBothSides) {
+  const std::string ep = socket_path("twice");
+  SocketParticleSource source(settings(ep));
+  auto peer = std::async(std::launch::async, [&] {
+    auto p = dem(ep);
+    ParticleState s = three_particles();
+    s.id = {7, 3, 7};
+    p->send(s);
+    try {
+      p->receive_fluid_at_particles();  // the gas side aborts: its error arrives here
+    } catch (const CouplingError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  });
+  try {
+    source.particles(1e-4, 1e-4);
+    FAIL() << "expected a CouplingError";
+  } catch (const CouplingError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle id 7 twice"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(peer.get().find("particle id 7 twice"), std::string::npos);
 }
 
 TEST(SocketParticleSource, ChangedTimeStepIsAnError) {

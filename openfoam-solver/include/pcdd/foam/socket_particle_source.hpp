@@ -19,10 +19,10 @@
 #include <memory>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "pcdd/coupling/exchange_data.hpp"
+#include "pcdd/coupling/id_index.hpp"
 
 #include "pcdd/foam/particle_source.hpp"
 
@@ -98,7 +98,7 @@ class SocketParticleSource final : public ParticleSource {
   ParticleSet set_;
   std::vector<Vec3> impulse_;
   // Per-step buffers, kept so that a coupling step reuses their storage (no new allocation).
-  std::unordered_map<std::int64_t, std::size_t> index_;  // id -> index in set_ (master)
+  coupling::IdIndex index_;             // id -> index in set_ (master)
   std::vector<double> packed_state_;    // broadcast of the state: n, then 8 values per particle
   std::vector<double> packed_impulse_;  // broadcast of the impulses: 3 per particle
   coupling::FluidAtParticles fluid_;    // the message to the DEM side (master)
