@@ -164,7 +164,20 @@ void particleMeshCoupling::buildGrid()
             e.push_back(bbMax_[c][k]);
         }
         std::sort(e.begin(), e.end());
-        e.erase(std::unique(e.begin(), e.end()), e.end());
+        // One edge per grid line: blockMesh computes the points of a line one by one, and
+        // they can differ in the last bits (the riser's 10 x 160 mesh, written with 17 digits,
+        // has 24 distinct x and 267 distinct y values for its 11 and 161 lines), so values
+        // closer than tol (1e-9 of the extent) are one edge, the
+        // first of them. A cell then spans its interval to within tol: the lookups below
+        // compare with the edges, the overlap geometry uses the cells' own boxes, and what a
+        // candidate test can decide differently at that scale is a sliver of ~1e-9 of a cell.
+        tol_[k] = 1e-9*(e.back() - e.front());
+        std::size_t kept = 0;
+        for (std::size_t j = 0; j < e.size(); ++j)
+        {
+            if (kept == 0 || e[j] - e[kept - 1] > tol_[k]) e[kept++] = e[j];
+        }
+        e.resize(kept);
         n[k] = label(e.size()) - 1;
         if (n[k] < 1) return;
     }
@@ -177,10 +190,20 @@ void particleMeshCoupling::buildGrid()
         for (int k = dims - 1; k >= 0; --k)
         {
             const std::vector<scalar>& e = edges_[k];
-            const label i =
-                label(std::lower_bound(e.begin(), e.end(), bbMin_[c][k]) - e.begin());
-            // The cell must span exactly one grid interval (bounds compared exactly).
-            if (i >= n[k] || e[i] != bbMin_[c][k] || e[i + 1] != bbMax_[c][k]) return;
+            const label i = label
+            (
+                std::lower_bound(e.begin(), e.end(), bbMin_[c][k] - tol_[k]) - e.begin()
+            );
+            // The cell must span one grid interval (its bounds on the edges to within tol).
+            if
+            (
+                i >= n[k]
+             || std::abs(e[i] - bbMin_[c][k]) > tol_[k]
+             || std::abs(e[i + 1] - bbMax_[c][k]) > tol_[k]
+            )
+            {
+                return;
+            }
             slot = slot*n[k] + i;
         }
         if (slotCell[slot] != -1) return;

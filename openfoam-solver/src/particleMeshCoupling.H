@@ -164,14 +164,18 @@ private:
 
     // Tensor-product grid of the local cells (blockMesh-type meshes): every cell is the box
     // [edges_[k][i_k], edges_[k][i_k + 1]] in each direction k, every grid slot holds one cell,
-    // edges strictly increasing and exactly equal to the cells' box bounds. Then the cells a
-    // particle's box overlaps follow from index ranges per direction (candidateCells) instead
-    // of the bins' candidate lists and their sort/unique (≈ 40 % of the mapping's cost in the
-    // coupled riser); the set and its order are the same. Quasi-2D: z not indexed.
+    // edges strictly increasing and equal to the cells' box bounds to within tol_ (1e-9 of the
+    // extent: the points of one grid line differ in their last bits on blockMesh meshes, which
+    // until 2026-12-22 left the riser on the bins). Then the cells a particle's box overlaps
+    // follow from index ranges per direction (candidateCells) instead of the bins' candidate
+    // lists and their sort/unique, and a particle inside one cell is found without them
+    // (gridCellHolding); the set and its order are the bins' (up to slivers of tol_).
+    // Quasi-2D: z not indexed.
     bool grid_ = false;
     std::vector<scalar> edges_[3];
     labelList gridCell_;       // slot (k*ny + j)*nx + i -> cell
     scalar gridStep_[3] = {1, 1, 1};  // mean edge spacing: the first guess of a lookup
+    scalar tol_[3] = {0, 0, 0};       // bounds closer than this are one grid line
 
     // weights in CSR form: particle i owns entries [start_[i], start_[i+1])
     label nParticles_ = 0;
