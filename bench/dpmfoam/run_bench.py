@@ -34,6 +34,7 @@ usage: run_bench.py WORKDIR [--time 0.001] [--repeat 3] [--only dpm,dpmgas,paper
 Needs blockMesh and DPMFoam on PATH (the Debian openfoam packages); sets WM_PROJECT_DIR to
 /usr/share/openfoam if unset. Writes WORKDIR/figures.md."""
 import argparse
+import hashlib
 import math
 import os
 import re
@@ -230,23 +231,38 @@ def pcdd_sanity(case):
     return s
 
 
+def binaries(build):
+    """The project's two programs as Allrun finds them: path -> (sha256 prefix, mtime UTC)."""
+    out = {}
+    for rel in ("bin/pcddFoam", "liggghts-plugin/pcdd-liggghts"):
+        path = os.path.join(build, rel)
+        if os.path.exists(path):
+            digest = hashlib.sha256(open(path, "rb").read()).hexdigest()[:12]
+            out[rel] = (digest, time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime(os.path.getmtime(path))))
+    return out
+
+
 def run_pcdd(work, name, t_end, paper, build):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
         "log.*", "post", "report", "VTK", "postProcessing", "polyMesh", "processor*", "coupling.endpoint",
         "riser.data", "[1-9]*", "0.*"))
+    bins = binaries(build)
     env = dict(os.environ, PCDD_REPO=REPO, PCDD_BUILD_DIR=build, PCDD_RISER_TIME=repr(t_end),
                PCDD_RISER_REPORT="0")
     log = os.path.join(work, name + ".allrun.log")  # outside the case: Allrun's Allclean removes log.*
     rc, wall, cpu = run_timed(["./Allrun"] + (["--paper"] if paper else []), case, log, env=env)
     if rc != 0:
         raise SystemExit(f"{name}: Allrun exited with {rc}: {log}")
+    if binaries(build) != bins:  # rebuilt while it ran: which one ran is not known
+        print(f"WARNING {name}: the project's binaries in {build} changed during the run", flush=True)
+        bins = {rel: (h + "?", m) for rel, (h, m) in bins.items()}
     t, pwall, pcpu = (float(v) for v in open(os.path.join(case, "report", "run_time.dat")).read().split())
     if abs(t - t_end) > 1e-12:
         raise SystemExit(f"{name}: Allrun ran {t} s, not {t_end} s")
     return dict(wall=pwall, cpu=pcpu, allrun_wall=wall, allrun_cpu=cpu, sanity=pcdd_sanity(case),
-                data=os.path.join(case, "riser.data"))
+                data=os.path.join(case, "riser.data"), binaries=bins)
 
 
 def main():
@@ -300,6 +316,7 @@ def main():
                   + "; " + ", ".join(f"{n} {v:.4g}" for n, v in r["sanity"].items() if not isinstance(v, list)),
                   flush=True)
     uptime1 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
+    used = sorted({tuple(sorted(r["binaries"].items())) for k in keys for r in results[k] if "binaries" in r})
 
     def med(k, f):
         v = [r[f] for r in results[k]]
@@ -311,7 +328,12 @@ def main():
     lines = [f"{t_end * 1e3:g} ms simulated, 8230 particles, one process per program, one run at a time under nice; "
              f"median (min–max) of {a.repeat} interleaved runs; started {started}, commit {commit}"
              + (" (work tree with uncommitted changes to tracked files)" if dirty else "") + ".",
-             f"Load at the start: `{uptime0}`; at the end: `{uptime1}`.", "",
+             f"Load at the start: `{uptime0}`; at the end: `{uptime1}`."]
+    if used:
+        lines.append("The project's binaries (sha256 prefix, modification time UTC): "
+                     + ("the same in all its runs: " if len(used) == 1 else f"{len(used)} different builds during the bench: ")
+                     + "; ".join(", ".join(f"{rel} {h} ({m})" for rel, (h, m) in u) for u in used) + ".")
+    lines += ["",
              "| run | wall per simulated s [s] | CPU per simulated s [s] | whole Allrun: wall / CPU per simulated s [s] |",
              "|---|---|---|---|"]
     for k in keys:
