@@ -72,7 +72,8 @@ void FixCouplingPcdd::check_limit(const std::string& limit, const std::string& s
   if (steps < stop_steps && check_mode_ == CheckMode::error)
     fail("check error: the DEM step " + g6(dt) +
                      " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
-                     g6(stop_steps) + " = " + g6(time_scale / stop_steps) + " s (" + symbol +
+                     g6(stop_steps) + " = " + g6(time_scale / stop_steps) +
+                     " s, the largest DEM step it allows (" + symbol +
                      " = " + g6(time_scale) + " s, " + why_stop +
                      "); reduce the timestep, or use 'check warn' to run anyway");
   if (steps < advised_steps && comm->me == 0) {
