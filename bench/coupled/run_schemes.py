@@ -18,6 +18,9 @@ usage: run_schemes.py WORKDIR --build DIR [--build-before DIR] [--time 0.002] [-
   seq-mpi / conc-mpi:   the DEM on 2 MPI ranks, the gas on 1 (the issue's measurement)
   before-mpi:           seq-mpi with the programs of --build-before (a build without the
                         project's idle waiting: MPI ranks busy-poll while they wait)
+--ratio N: DEM steps per gas step (default 8 = DESIGN 1.5's 2e-6 s; 80 = the tutorial's default
+2e-5 s); the porosity is evaluated and the outlet checked once per coupling interval (the
+outlet at most every 80 steps), as tutorials/microRiser/Allrun does.
 Needs blockMesh on PATH; sets WM_PROJECT_DIR=/usr/share/openfoam if unset."""
 import argparse
 import os
@@ -89,7 +92,7 @@ def edit(path, pattern, replacement):
     open(path, "w").write(text)
 
 
-def make_case(work, name, scheme, nsteps):
+def make_case(work, name, scheme, nsteps, ratio=RATIO):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
@@ -99,6 +102,7 @@ def make_case(work, name, scheme, nsteps):
     control = os.path.join(case, "system", "controlDict")
     edit(control, r"(?m)^endTime\s+[^;]*;", f"endTime         {nsteps * DT_DEM!r};")
     edit(control, r"(?m)^writeInterval\s+[^;]*;", f"writeInterval   {10 * nsteps};")  # no writes
+    edit(control, r"(?m)^deltaT\s+[^;]*;", f"deltaT          {ratio * DT_DEM!r};")
     with open(os.path.join(case, "constant", "pcddProperties"), "a") as f:
         f.write(f"\ncouplingScheme  {scheme};\n")
     subprocess.run([sys.executable, MAKE, "randomslab", "riser.data", "8230", "2.5e-3", "40e-3",
@@ -129,10 +133,10 @@ def outputs(case):
                 eps_end=rows[-1]["epsmean"], mass_out=mass)
 
 
-def run(key, work, exes, nsteps, rep):
+def run(key, work, exes, nsteps, rep, ratio=RATIO):
     label, scheme, dem_np, which = VARIANTS[key]
     foam, lmp = exes[which]
-    case = make_case(work, f"{key}_{rep}", scheme, nsteps)
+    case = make_case(work, f"{key}_{rep}", scheme, nsteps, ratio)
     env = dict(os.environ)
     t0 = time.time()
     fp = subprocess.Popen([foam], cwd=case, env=env, stdout=open(os.path.join(case, "log.pcddFoam"), "w"),
@@ -147,7 +151,7 @@ def run(key, work, exes, nsteps, rep):
     endpoint = open(path).read().strip()
     cmd = [lmp, "-in", "in.microRiser", "-log", "log.liggghts", "-var", "endpoint", endpoint,
            "-var", "nsteps", str(nsteps), "-var", "dump_every", str(nsteps), "-var", "vtk_every",
-           str(nsteps)]
+           str(nsteps), "-var", "eps_every", str(ratio), "-var", "feed_every", str(min(ratio, 80))]
     if dem_np > 1:
         cmd = MPIRUN + ["-np", str(dem_np)] + cmd
     lp = subprocess.Popen(cmd, cwd=case, env=env, stdout=open(os.path.join(case, "log.liggghts.screen"), "w"),
@@ -169,6 +173,7 @@ def main():
     ap.add_argument("--time", type=float, default=0.002)
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--variants", default="seq,conc")
+    ap.add_argument("--ratio", type=int, default=RATIO)
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")  # v1912 finds etc/ by it
     keys = a.variants.split(",")
@@ -187,7 +192,7 @@ def main():
     results = {k: [] for k in keys}
     for rep in range(a.repeat):
         for k in keys:
-            r = run(k, a.work, exes, nsteps, rep)
+            r = run(k, a.work, exes, nsteps, rep, a.ratio)
             results[k].append(r)
             print(f"{k} #{rep}: wall {r['wall']:.1f} s, CPU DEM {r['dem_cpu']:.1f} s + gas "
                   f"{r['gas_cpu']:.1f} s, both on a core {r['overlap']:.1f} s; vy end {r['vy_end']:.6g} m/s, mass out {r['mass_out']:.4g} kg",
@@ -198,7 +203,7 @@ def main():
         v = [r[f] for r in results[k]]
         return f"{statistics.median(v):.1f} ({min(v):.1f}–{max(v):.1f})"
 
-    lines = [f"{a.time} s simulated = {nsteps} DEM steps, {nsteps // RATIO} gas steps, 8230 particles; "
+    lines = [f"{a.time} s simulated = {nsteps} DEM steps, {nsteps // a.ratio} gas steps, 8230 particles; "
              f"median (min–max) of {a.repeat} interleaved runs; started {started}, load average "
              f"{load0:.1f} at the start, {load1:.1f} at the end", "",
              "| variant | wall [s] | DEM CPU [s] | gas CPU [s] | CPU total / wall | both on a core [s] |",
