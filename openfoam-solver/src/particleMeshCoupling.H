@@ -165,8 +165,8 @@ private:
     // Tensor-product grid of the local cells (blockMesh-type meshes): every cell is the box
     // [edges_[k][i_k], edges_[k][i_k + 1]] in each direction k, every grid slot holds one cell,
     // edges strictly increasing and equal to the cells' box bounds to within tol_ (1e-9 of the
-    // extent: the points of one grid line differ in their last bits on blockMesh meshes, which
-    // until 2026-12-22 left the riser on the bins). Then the cells a particle's box overlaps
+    // extent: the points of one grid line can differ in their last bits on blockMesh meshes
+    // written with 17 digits, as the riser's). Then the cells a particle's box overlaps
     // follow from index ranges per direction (candidateCells) instead of the bins' candidate
     // lists and their sort/unique, and a particle inside one cell is found without them
     // (gridCellHolding); the set and its order are the bins' (up to slivers of tol_).
