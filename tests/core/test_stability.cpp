@@ -103,7 +103,8 @@ TEST(Stability, RayleighTimeIsWaveCrossingTime) {
 TEST(Stability, RelaxationTimes) {
   const double rho = 930.0, d = 54e-6, mu = 1.7e-5;
   const double tau = pcdd::particle_relaxation_time(rho, d, mu);
-  EXPECT_NEAR(tau, rho * d * d / (18 * mu), 1e-18);
+  // Stokes: 930 · (54e-6)² / (18 · 1.7e-5) = 2.71188e-6 / 3.06e-4 = 8.862352941e-3 s (by hand).
+  EXPECT_NEAR(tau, 8.862352941e-3, 1e-12);
   // m/β with the Stokes β = 3π μ d is the same number.
   EXPECT_NEAR(pcdd::relaxation_time_from_beta(rho * M_PI * d * d * d / 6, 3 * M_PI * mu * d), tau, 1e-12 * tau);
 }
@@ -117,9 +118,17 @@ TEST(Stability, VdwStiffnessIsForceSlopeAtH0) {
                          pcdd::hamaker_particle_particle_force(ri, rj, p.h0, p)) / (2 * h);
   const double k = pcdd::vdw_stiffness_at_h0(ri, rj, p);
   EXPECT_NEAR(k, slope, 1e-4 * k);  // one-sided difference, O(h/H0) = 2.5e-5
-  EXPECT_NEAR(pcdd::vdw_wall_stiffness_at_h0(ri, p), 2 * p.hamaker_constant * ri / (6 * std::pow(p.h0, 3)), 1e-12);
+  // The wall's stiffness is the slope of the wall force at H0 too (the same difference).
+  const double wall_slope = -(pcdd::hamaker_particle_wall_force(ri, p.h0 + 2 * h, p) -
+                              pcdd::hamaker_particle_wall_force(ri, p.h0, p)) / (2 * h);
+  const double k_wall = pcdd::vdw_wall_stiffness_at_h0(ri, p);
+  EXPECT_NEAR(k_wall, wall_slope, 1e-4 * k_wall);
+  // By hand: A R/(3 H0³) = 1e-20 · 27e-6 / (3 · 6.4e-29) = 1406.25 N/m.
+  EXPECT_NEAR(k_wall, 1406.25, 1e-9);
   EXPECT_TRUE(std::isinf(pcdd::vdw_time_scale(kMass, 0.0)));
-  EXPECT_NEAR(pcdd::vdw_time_scale(kMass, k), M_PI * std::sqrt(kMass / k), 1e-20);
+  // t_vdW = π √(m/k) for the riser particle on a wall: m = 930 π (54e-6)³/6 = 7.6677e-11 kg,
+  // π √(7.6677e-11 / 1406.25) = 7.335843e-7 s (by hand; DESIGN's riser quotes 0.73 µs).
+  EXPECT_NEAR(pcdd::vdw_time_scale(kMass, k_wall), 7.335843e-7, 1e-12);
 }
 
 TEST(Stability, DemStepLimitIsShortestScaleOverSteps) {
