@@ -1,5 +1,7 @@
 #include "pcdd/coupling/coupling_settings.hpp"
 
+#include <cfloat>
+#include <climits>
 #include <cmath>
 #include <sstream>
 
@@ -50,6 +52,32 @@ std::string show_time(double v) {
   s.precision(12);
   s << v;
   return s.str();
+}
+
+// One side's time step as its hello gave it: 0 (learn from the peer), or a finite number in
+// [kMinTimeStep, kMaxTimeStep]. Anything else is an input or unit error of that side, named
+// here before any arithmetic touches it: classification (isfinite) and == only, so a NaN or
+// an infinity raises no floating-point exception (the gas solver runs with FE_INVALID,
+// FE_DIVBYZERO and FE_OVERFLOW trapped).
+void check_step(const char* field, double v, const CouplingSettings& owner, bool mine) {
+  if (std::isfinite(v) && v == 0.0) return;
+  if (std::isfinite(v) && v >= kMinTimeStep && v <= kMaxTimeStep) return;
+  throw CouplingError("coupling settings: " + std::string(field) + " " + show(v) + " s of " +
+                      side(owner.role) + (mine ? " (this side)" : " (the peer)") +
+                      " is not a usable time step: it must be a finite number in [" +
+                      show(kMinTimeStep) + ", " + show(kMaxTimeStep) +
+                      "] s (0 = learn it from the peer)");
+}
+
+// A start time must be NaN (not known) or finite and small enough that differences of two
+// cannot overflow.
+void check_start_time(const CouplingSettings& owner, bool mine) {
+  const double t = owner.start_time;
+  if (std::isnan(t) || (std::isfinite(t) && std::abs(t) <= kMaxStartTime)) return;
+  throw CouplingError("coupling settings: start_time " + show(t) + " s of " + side(owner.role) +
+                      (mine ? " (this side)" : " (the peer)") +
+                      " is not a usable time: it must be finite, |t| <= " + show(kMaxStartTime) +
+                      " s");
 }
 
 // Both start times known: they must be the same coupling-step boundary. The message names both
@@ -126,6 +154,14 @@ CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSett
   if (mine.role == theirs.role)
     throw HandshakeMismatch("role", "'" + mine.role + "'",
                             "'" + theirs.role + "' (both sides claim the same role)");
+  // Numbers first, before any arithmetic on them (a NaN, an infinity or a subnormal step from
+  // a broken peer must end in this message on both sides, not in a trap or a wrapped int).
+  check_step("dem_time_step", mine.dem_time_step, mine, true);
+  check_step("cfd_time_step", mine.cfd_time_step, mine, true);
+  check_step("dem_time_step", theirs.dem_time_step, theirs, false);
+  check_step("cfd_time_step", theirs.cfd_time_step, theirs, false);
+  check_start_time(mine, true);
+  check_start_time(theirs, false);
   CouplingSettings a = mine;
   if (mine.units != theirs.units)
     throw HandshakeMismatch("units", "'" + mine.units + "'", "'" + theirs.units + "'");
@@ -152,16 +188,35 @@ CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSett
 }
 
 int dem_steps_per_coupling(double cfd_time_step, double dem_time_step) {
-  if (!(cfd_time_step > 0.0) || !(dem_time_step > 0.0))
-    throw CouplingError("coupling time steps must be > 0 (cfd_time_step " + show(cfd_time_step) +
-                        " s, dem_time_step " + show(dem_time_step) + " s)");
+  // isfinite before any ordered comparison: a NaN compared with < or > raises FE_INVALID.
+  if (!std::isfinite(cfd_time_step) || !std::isfinite(dem_time_step) ||
+      !(cfd_time_step > 0.0) || !(dem_time_step > 0.0))
+    throw CouplingError("coupling time steps must be finite and > 0 (cfd_time_step " +
+                        show(cfd_time_step) + " s, dem_time_step " + show(dem_time_step) + " s)");
+  // The ratio's binary exponent before dividing: Δt_CFD/Δt_DEM lies in (2^(d-1), 2^(d+1)) for
+  // d = ilogb(Δt_CFD) - ilogb(Δt_DEM), so a quotient that would overflow (FE_OVERFLOW) or not
+  // fit an int is refused without being computed.
+  const int d = std::ilogb(cfd_time_step) - std::ilogb(dem_time_step);
+  const std::string ratio_text = "cfd_time_step / dem_time_step = " + show(cfd_time_step) +
+                                 " / " + show(dem_time_step);
+  if (d > 31)
+    throw CouplingError(ratio_text + " is beyond " + std::to_string(INT_MAX) +
+                        " DEM steps per coupling step (the largest int): a DEM step of " +
+                        show(dem_time_step) + " s is far too small for a CFD step of " +
+                        show(cfd_time_step) + " s");
+  if (d < -2)
+    throw CouplingError(ratio_text + " < 1 is not a positive integer: the DEM step must not "
+                        "be longer than the CFD step");
   const double ratio = cfd_time_step / dem_time_step;
   const double n = std::round(ratio);
   if (n < 1.0 || std::abs(ratio - n) > 1e-9 * n)
-    throw CouplingError("cfd_time_step / dem_time_step = " + show(cfd_time_step) + " / " +
-                        show(dem_time_step) + " = " + show(ratio) +
+    throw CouplingError(ratio_text + " = " + show(ratio) +
                         " is not a positive integer: the DEM must take a whole number of "
                         "steps per coupling step");
+  if (n > static_cast<double>(INT_MAX))
+    throw CouplingError(ratio_text + " = " + show(ratio) + " is beyond " +
+                        std::to_string(INT_MAX) +
+                        " DEM steps per coupling step (the largest int)");
   return static_cast<int>(n);
 }
 

@@ -32,18 +32,30 @@ struct CouplingSettings {
   double start_time = std::numeric_limits<double>::quiet_NaN();
 };
 
+// The range a time step given in a hello must lie in (or be 0: learn it from the peer). Below a
+// picosecond or above 1000 s a coupling step is an input or unit error, not a model: agree_settings
+// refuses it on both sides with a CouplingError naming the field, the value and the side.
+constexpr double kMinTimeStep = 1e-12;  // [s]
+constexpr double kMaxTimeStep = 1e3;    // [s]
+// |start_time| beyond this is refused the same way (differences of two start times must not
+// overflow).
+constexpr double kMaxStartTime = 1e15;  // [s]
+
 std::vector<std::uint8_t> encode_settings(const CouplingSettings& s);
 CouplingSettings decode_settings(const std::vector<std::uint8_t>& payload);
 
 // Checks the peer's settings against ours and fills in what we did not know. Throws
-// HandshakeMismatch naming the field; CouplingError if a needed field is known to neither side.
+// HandshakeMismatch naming the field; CouplingError if a needed field is known to neither side,
+// or if either side's time step or start time is unusable (NaN, infinite, negative, outside
+// [kMinTimeStep, kMaxTimeStep]; checked before any arithmetic, so nothing traps).
 // Start times (both known) must satisfy |t_dem − t_cfd| < 0.5 Δt_DEM: the two sides' clocks
 // are sums of different steps (n·k·Δt_DEM vs k accumulated Δt_CFD), equal to round-off at the
 // same coupling step, while the nearest wrong start is a whole DEM step away.
 CouplingSettings agree_settings(const CouplingSettings& mine, const CouplingSettings& theirs);
 
-// n = Δt_CFD / Δt_DEM, which must be a positive integer (to 1e-9 relative); otherwise a
-// CouplingError naming both steps.
+// n = Δt_CFD / Δt_DEM, which must be a positive integer (to 1e-9 relative) no larger than
+// INT_MAX; otherwise a CouplingError naming both steps (non-finite steps and ratios beyond
+// an int are refused before dividing: no floating-point exception, no wrapped int).
 int dem_steps_per_coupling(double cfd_time_step, double dem_time_step);
 
 }  // namespace pcdd::coupling
