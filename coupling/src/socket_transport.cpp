@@ -1,9 +1,12 @@
 #include "pcdd/coupling/socket_transport.hpp"
 
+#include <algorithm>
 #include <arpa/inet.h>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
@@ -12,6 +15,7 @@
 #include <sys/un.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 #include "pcdd/coupling/coupling_error.hpp"
 
@@ -159,7 +163,8 @@ void SocketTransport::write_all(struct iovec* iov, int count) {
   }
 }
 
-void SocketTransport::read_all(std::uint8_t* data, std::size_t n, bool frame_start) {
+void SocketTransport::read_all(std::uint8_t* data, std::size_t n, bool frame_start,
+                               std::size_t before, std::size_t total) {
   const auto deadline = deadline_after(options_.read_timeout);
   std::size_t got = 0;
   while (got < n) {
@@ -177,7 +182,8 @@ void SocketTransport::read_all(std::uint8_t* data, std::size_t n, bool frame_sta
       if (frame_start && got == 0)
         throw PeerLostError("coupling peer '" + peer_ + "' closed the connection");
       throw PeerLostError("coupling peer '" + peer_ + "' closed the connection mid-message (" +
-                          std::to_string(got) + " of " + std::to_string(n) + " bytes)");
+                          std::to_string(before + got) + " of " +
+                          std::to_string(total ? total : n) + " bytes)");
     }
     got += static_cast<std::size_t>(k);
   }
@@ -199,10 +205,31 @@ void SocketTransport::receive(Frame& into) {
   if (fd_ < 0) throw CouplingError("receive on a closed coupling transport");
   std::uint8_t header[kFrameHeaderSize];
   read_all(header, sizeof header, true);
-  const FrameHeader h = decode_frame_header(header);
+  const FrameHeader h = decode_frame_header(header);  // refuses > kMaxPayloadBytes
+  const std::uint64_t limit = std::min(options_.max_payload_bytes, kMaxPayloadBytes);
+  if (h.payload_size > limit)
+    throw ProtocolError("frame header from coupling peer '" + peer_ + "': a '" +
+                        to_string(h.type) + "' payload of " + std::to_string(h.payload_size) +
+                        " bytes exceeds this transport's limit of " + std::to_string(limit) +
+                        " bytes (refused before reading it)");
   into.type = h.type;
-  into.payload.resize(h.payload_size);  // capacity kept: no allocation for a size seen before
-  if (h.payload_size) read_all(into.payload.data(), into.payload.size(), false);
+  const std::size_t n = static_cast<std::size_t>(h.payload_size);
+  if (n <= into.payload.capacity()) {
+    into.payload.resize(n);  // capacity kept: no allocation for a size seen before
+    if (n) read_all(into.payload.data(), n, false);
+    return;
+  }
+  // A size not seen before: grow with what arrives (the capacity there is, or 1 MiB, then
+  // doubling), so a header that claims more than its peer sends costs at most twice what
+  // came, not the claimed length.
+  constexpr std::size_t first_chunk = std::size_t(1) << 20;
+  std::size_t got = 0;
+  while (got < n) {
+    const std::size_t next = std::min(n, std::max({first_chunk, into.payload.capacity(), 2 * got}));
+    into.payload.resize(next);
+    read_all(into.payload.data() + got, next - got, false, got, n);
+    got = next;
+  }
 }
 
 SocketListener::SocketListener(const std::string& endpoint) : fd_(-1) {
@@ -227,7 +254,9 @@ SocketListener::SocketListener(const std::string& endpoint) : fd_(-1) {
       endpoint_ = "tcp:" + e.host + ":" + std::to_string(ntohs(a.sin_port));
     }
   }
-  if (rc != 0 || ::listen(fd_, 1) != 0) {
+  // A backlog of several: a stray connection waiting to be dropped must not keep the real
+  // peer's connect from completing.
+  if (rc != 0 || ::listen(fd_, 16) != 0) {
     const std::string msg = sys_error("listen at '" + endpoint + "'");
     ::close(fd_);
     fd_ = -1;
@@ -240,24 +269,149 @@ SocketListener::~SocketListener() {
   if (!unix_path_.empty()) ::unlink(unix_path_.c_str());
 }
 
-std::unique_ptr<SocketTransport> SocketListener::accept(const SocketOptions& options) {
+namespace {
+
+// The first bytes of a connection, for a note: printable ASCII as is, the rest as \xNN.
+std::string shown_bytes(const std::uint8_t* b, std::size_t n) {
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (b[i] >= 0x20 && b[i] < 0x7f && b[i] != '\\') {
+      s += static_cast<char>(b[i]);
+    } else {
+      char x[8];
+      std::snprintf(x, sizeof x, "\\x%02x", b[i]);
+      s += x;
+    }
+  }
+  return s;
+}
+
+// What the first `n` bytes of a connection say about it: a hello frame header's start
+// (magic, then version, then type hello), something else, or not enough yet.
+enum class FirstBytes { hello, other, undecided };
+FirstBytes classify(const std::uint8_t* b, std::size_t n) {
+  std::uint8_t magic[4];
+  const std::uint32_t m = kFrameMagic;
+  std::memcpy(magic, &m, 4);
+  for (std::size_t i = 0; i < std::min<std::size_t>(n, 4); ++i)
+    if (b[i] != magic[i]) return FirstBytes::other;
+  if (n < 8) return FirstBytes::undecided;
+  // The version (bytes 4-5) is left to the handshake, whose error names both versions.
+  std::uint16_t type;
+  std::memcpy(&type, b + 6, 2);
+  return type == static_cast<std::uint16_t>(MessageType::hello) ? FirstBytes::hello
+                                                                 : FirstBytes::other;
+}
+
+}  // namespace
+
+std::unique_ptr<SocketTransport> SocketListener::accept(const SocketOptions& options,
+                                                        AcceptCheck check) {
   const auto deadline = deadline_after(options.connect_timeout);
-  for (;;) {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, ms_left(deadline));
-    if (r < 0 && errno == EINTR) continue;
-    if (r < 0) throw CouplingError(sys_error("poll"));
-    if (r == 0)
-      throw TimeoutError("no coupling peer connected to '" + endpoint_ + "' within " +
-                         std::to_string(options.connect_timeout) + " s (connect time-out)");
-    const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0 && (errno == EINTR || errno == EAGAIN || errno == ECONNABORTED)) continue;
-    if (fd < 0) throw CouplingError(sys_error("accept"));
+  auto note = [&](const std::string& text) {
+    if (options.note) options.note(text);
+    else std::cerr << "pcdd coupling: " << text << std::endl;
+  };
+  // Connections accepted but not yet decided (nothing, or only part of a header, sent yet).
+  std::vector<int> pending;
+  std::vector<bool> partial;  // sent the start of a hello header: poll for hang-up only
+  int dropped = 0;
+  struct ClosePending {
+    std::vector<int>& fds;
+    ~ClosePending() {
+      for (int fd : fds) ::close(fd);
+    }
+  } close_pending{pending};
+  auto drop = [&](std::size_t i, const std::string& why) {
+    ::close(pending[i]);
+    pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
+    partial.erase(partial.begin() + static_cast<std::ptrdiff_t>(i));
+    ++dropped;
+    note("dropped a connection to '" + endpoint_ + "' that is not a pcdd coupling peer (" + why +
+         "); still waiting for the peer");
+  };
+  auto hand_over = [&](int fd) {
     if (unix_path_.empty()) {
       const int one = 1;
       ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
     }
     return std::make_unique<SocketTransport>(fd, options, endpoint_);
+  };
+  constexpr std::size_t max_pending = 64;  // silent connections held at once
+  std::vector<pollfd> p;
+  for (;;) {
+    p.assign(1, pollfd{fd_, POLLIN, 0});
+    bool any_partial = false;
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      // POLLRDHUP: a hang-up after part of a header (whose bytes keep POLLIN set) is seen too.
+      p.push_back(pollfd{pending[i], static_cast<short>(partial[i] ? POLLRDHUP : POLLIN | POLLRDHUP), 0});
+      any_partial = any_partial || partial[i];
+    }
+    // The rest of a partly sent header makes no new POLLIN (the bytes are only peeked at):
+    // look again every 10 ms.
+    const int left = ms_left(deadline);
+    const int r = ::poll(p.data(), p.size(), any_partial ? std::min(left, 10) : left);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) throw CouplingError(sys_error("poll"));
+    auto timed_out = [&] {
+      std::string strays;
+      if (dropped || !pending.empty())
+        strays = " (" + std::to_string(dropped) + " connection(s) that were not a pcdd peer " +
+                 "dropped, " + std::to_string(pending.size()) + " that sent no hello closed)";
+      return TimeoutError("no coupling peer connected to '" + endpoint_ + "' within " +
+                          std::to_string(options.connect_timeout) + " s (connect time-out)" +
+                          strays);
+    };
+    if (r == 0 && ms_left(deadline) == 0) throw timed_out();
+    // Decide the pending connections first (from the last, so erasing keeps the indices).
+    for (std::size_t i = pending.size(); i-- > 0;) {
+      const short ev = p[i + 1].revents;
+      const bool hung_up = ev & (POLLRDHUP | POLLHUP | POLLERR);
+      if (!partial[i] && !(ev & POLLIN) && !hung_up) continue;
+      std::uint8_t head[kFrameHeaderSize];
+      const ssize_t k = ::recv(pending[i], head, sizeof head, MSG_PEEK | MSG_DONTWAIT);
+      if (k < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
+      if (k < 0) {
+        drop(i, sys_error("it failed before sending a hello"));
+        continue;
+      }
+      if (k == 0) {
+        drop(i, "it closed without sending anything");
+        continue;
+      }
+      const std::size_t got = static_cast<std::size_t>(k);
+      switch (classify(head, got)) {
+        case FirstBytes::other:
+          drop(i, "it sent '" + shown_bytes(head, std::min<std::size_t>(got, 16)) + "'" +
+                      (got >= 4 ? "" : "..."));
+          break;
+        case FirstBytes::undecided:
+          if (hung_up) drop(i, "it closed after " + std::to_string(got) + " bytes");
+          else partial[i] = true;
+          break;
+        case FirstBytes::hello: {
+          const int fd = pending[i];
+          pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(i));
+          partial.erase(partial.begin() + static_cast<std::ptrdiff_t>(i));
+          if (!pending.empty())
+            note("closed " + std::to_string(pending.size()) + " other connection(s) to '" +
+                 endpoint_ + "' that sent no hello: the coupling peer came");
+          return hand_over(fd);  // close_pending closes the others
+        }
+      }
+    }
+    if (ms_left(deadline) == 0) throw timed_out();  // strays keep coming: still a time-out
+    if (!(p[0].revents & POLLIN)) continue;
+    const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
+    if (fd < 0 && (errno == EINTR || errno == EAGAIN || errno == ECONNABORTED)) continue;
+    if (fd < 0) throw CouplingError(sys_error("accept"));
+    if (check == AcceptCheck::none) return hand_over(fd);
+    if (pending.size() >= max_pending) {
+      // A flood of silent connections: the oldest goes, so the port stays open.
+      drop(0, "it sent nothing while " + std::to_string(max_pending) + " more were waiting");
+    }
+    pending.push_back(fd);
+    partial.push_back(false);
   }
 }
 

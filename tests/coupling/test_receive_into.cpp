@@ -119,7 +119,8 @@ std::pair<std::unique_ptr<SocketTransport>, std::unique_ptr<SocketTransport>> co
   opt.connect_timeout = 10;
   opt.read_timeout = 10;
   std::unique_ptr<SocketTransport> server;
-  std::thread acceptor([&] { server = listener.accept(opt); });
+  // Joined before anything is sent: the raw accept (the hello check is test_stray_connections).
+  std::thread acceptor([&] { server = listener.accept(opt, AcceptCheck::none); });
   auto client = SocketTransport::connect(listener.endpoint(), opt);
   acceptor.join();
   return {std::move(client), std::move(server)};

@@ -132,7 +132,8 @@ TEST(Transports, TcpLoopbackGivesTheSameResultAsInProcess) {
   opt.connect_timeout = 5;
   opt.read_timeout = 5;
   std::unique_ptr<Transport> server;
-  std::thread acc([&] { server = listener.accept(opt); });
+  // Joined before anything is sent: the raw accept (the hello check is test_stray_connections).
+  std::thread acc([&] { server = listener.accept(opt, AcceptCheck::none); });
   auto client = SocketTransport::connect(listener.endpoint(), opt);
   acc.join();
   double sent = 0, received = 0;
@@ -148,7 +149,8 @@ TEST(Transports, UnixSocketWorks) {
   opt.connect_timeout = 5;
   opt.read_timeout = 5;
   std::unique_ptr<Transport> server;
-  std::thread acc([&] { server = listener.accept(opt); });
+  // Joined before anything is sent: the raw accept (the hello check is test_stray_connections).
+  std::thread acc([&] { server = listener.accept(opt, AcceptCheck::none); });
   auto client = SocketTransport::connect("unix:" + path, opt);
   acc.join();
   double sent = 0, received = 0;
@@ -201,6 +203,8 @@ TEST(Transports, HungPeerHitsTheReadTimeout) {
   waitpid(pid, nullptr, 0);
 }
 
+// Garbage on an accepted connection (the raw accept: the default one drops it before, see
+// test_stray_connections.cpp) is a ProtocolError, not a crash.
 TEST(Transports, GarbageOnTheSocketIsAProtocolError) {
   SocketListener listener("tcp:127.0.0.1:0");
   const std::string ep = listener.endpoint();
@@ -221,7 +225,7 @@ TEST(Transports, GarbageOnTheSocketIsAProtocolError) {
   SocketOptions opt;
   opt.connect_timeout = 10;
   opt.read_timeout = 5;
-  Participant cfd(cfd_settings(), listener.accept(opt));
+  Participant cfd(cfd_settings(), listener.accept(opt, AcceptCheck::none));
   try {
     cfd.handshake();
     FAIL() << "garbage accepted";

@@ -3,6 +3,8 @@
 // under its own mpirun). Endpoints: "tcp:HOST:PORT" (default host 127.0.0.1; port 0 picks a
 // free one) or "unix:PATH". One side listens, the other connects; both have time-outs, so a
 // peer that never comes, or dies, or stops answering, ends the run with an error.
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -15,6 +17,15 @@ namespace pcdd::coupling {
 struct SocketOptions {
   double connect_timeout = 30.0;  // [s] wait for the peer to come (listen and connect)
   double read_timeout = 60.0;     // [s] wait for one frame (or for room to send one)
+  // Largest payload a received frame may claim (at most kMaxPayloadBytes, the protocol's
+  // limit). A header claiming more is a ProtocolError naming both numbers, raised before the
+  // payload is read or any room is made for it. Within the limit the payload buffer grows
+  // with the bytes that actually arrive (never more than twice what came, or 1 MiB), so a
+  // lying length costs no allocation of the length it claims.
+  std::uint64_t max_payload_bytes = kMaxPayloadBytes;
+  // The one-line notes of SocketListener::accept (a stray connection dropped). Empty: they go
+  // to stderr, prefixed "pcdd coupling: ".
+  std::function<void(const std::string&)> note;
 };
 
 class SocketTransport final : public Transport {
@@ -39,10 +50,26 @@ class SocketTransport final : public Transport {
  private:
   // Writes the `count` buffers of `iov` completely (the array is advanced in place).
   void write_all(struct iovec* iov, int count);
-  void read_all(std::uint8_t* data, std::size_t n, bool frame_start);
+  // Reads n bytes; `before` and `total` (if nonzero) place them in a longer message, for the
+  // error text of a peer that goes mid-message.
+  void read_all(std::uint8_t* data, std::size_t n, bool frame_start, std::size_t before = 0,
+                std::size_t total = 0);
   int fd_;
   SocketOptions options_;
   std::string peer_;
+};
+
+// What accept() waits for before it hands a connection over.
+enum class AcceptCheck {
+  // The connection's first bytes must be a pcdd frame header (magic "PCDD") of a hello
+  // message, as the connecting side's handshake sends right after connecting. Anything else
+  // (random bytes, an HTTP request, a connect-and-close, a port scanner) is dropped with a
+  // one-line note, and accept keeps waiting for the real peer within the connect time-out.
+  // A connection that sends nothing does not block the port: accept keeps listening while it
+  // waits, and closes it when the real peer has come (or at the time-out).
+  hello,
+  // The first connection, whatever it sends (tests of raw frames).
+  none,
 };
 
 // The listening side: binds at construction (so the endpoint, with the chosen port, can be
@@ -55,7 +82,10 @@ class SocketListener {
   SocketListener& operator=(const SocketListener&) = delete;
   // The endpoint the peer should connect to (a chosen TCP port filled in).
   const std::string& endpoint() const { return endpoint_; }
-  std::unique_ptr<SocketTransport> accept(const SocketOptions& options);
+  // Throws TimeoutError if no peer came within options.connect_timeout (saying how many stray
+  // connections were dropped meanwhile).
+  std::unique_ptr<SocketTransport> accept(const SocketOptions& options,
+                                          AcceptCheck check = AcceptCheck::hello);
 
  private:
   int fd_;
