@@ -8,6 +8,19 @@ IOdictionary pcddProperties
     )
 );
 
+// Every top-level entry is one pcddFoam reads (a misspelt optional one would fall back to
+// its default in silence); the models' <name>Coeffs sub-dictionaries may all be present.
+pcddFoam::checkKnownEntries
+(
+    pcddProperties,
+    wordList
+    ({
+        "particleSource", "slabThickness", "samplesPerDiameter", "alphaMin",
+        "momentumInterpolation", "couplingScheme", "dragModel", "logInterval", "maxCourant"
+    }),
+    wordList({"Coeffs"})
+);
+
 const scalar alphaMin = pcddProperties.lookupOrDefault<scalar>("alphaMin", 0.2);
 if (!(alphaMin > 0 && alphaMin < 1))
 {

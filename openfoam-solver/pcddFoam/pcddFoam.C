@@ -30,6 +30,7 @@ Description
 #include "particleMeshCoupling.H"
 #include "kernelPorosity.H"
 #include "pcddDragModel.H"
+#include "knownEntries.H"
 #include "particleSourceCalls.H"
 #include "pcdd/foam/file_particle_source.hpp"
 #include "pcdd/foam/socket_particle_source.hpp"

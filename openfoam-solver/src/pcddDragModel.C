@@ -1,4 +1,5 @@
 #include "pcddDragModel.H"
+#include "knownEntries.H"
 
 #include "error.H"
 #include "pcdd/errors.hpp"
@@ -32,6 +33,14 @@ dragModel::dragModel(const dictionary& dict)
 
     const dictionary& coeffs = dict.optionalSubDict(name_ + "Coeffs");
     coeffs_ = &coeffs;
+    if (dict.isDict(name_ + "Coeffs"))
+    {
+        // porosity here, the kernel's entries read by kernelPorosity.
+        checkKnownEntries
+        (
+            coeffs, wordList({"porosity", "h", "lambda", "fillingRatio", "porosityFloor"})
+        );
+    }
     const word porosity = coeffs.lookupOrDefault<word>("porosity", "cell");
     if (porosity == "kernel")
     {

@@ -362,11 +362,14 @@ def run_length_mismatch():
             fail(f"pcddFoam's error does not contain '{expected}'")
 
 
-def bad_input(name, file, old, new, expected):
+def bad_input(name, file, old, new, expected, append=""):
     """A bad entry: pcddFoam stops with a FatalIOError naming it, non-zero, before listening."""
     case = fresh_case(name)
     block_mesh(case)
     edit(os.path.join(case, file), old, new)
+    if append:
+        with open(os.path.join(case, file), "a") as f:
+            f.write(append)
     r = subprocess.run(["timeout", "60", FOAM], cwd=case, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True, errors="replace")
     open(os.path.join(case, "log.pcddFoam"), "w").write(r.stdout)
@@ -409,8 +412,8 @@ elif MODE == "bad-coupling-scheme":
 elif MODE == "concurrent-inprocess":
     # The in-process DEM runs in the solver's thread: concurrent is refused, naming the entry.
     bad_input("concurrent_inprocess", PROPS, "type            socket;",
-              "type inProcess; demInput \"in.settling\";\n}\ncouplingScheme concurrent;\nx\n{",
-              "entry 'couplingScheme'")
+              "type inProcess; demInput \"in.settling\";", "entry 'couplingScheme'",
+              append="couplingScheme concurrent;\n")
 elif MODE == "run-length-mismatch":
     run_length_mismatch()
 elif MODE == "bad-endpoint":

@@ -21,7 +21,7 @@ set(_pcdd_of_bad
   unknownDragLaw missingDragModel missingSlabThickness negativeSlabThickness
   badParticleSourceType missingParticleFile badParticleColumns badParticleNumber
   negativeDiameter badPorosityOption missingRho badMomentumInterpolation alphaMinOutOfRange
-  logIntervalZero
+  logIntervalZero misspeltTopLevelEntry misspeltCoeffsEntry
   kernelPorosityWithoutH kernelPorosityLambdaAndFill kernelNegativeH
 )
 foreach(bad IN LISTS _pcdd_of_bad)
