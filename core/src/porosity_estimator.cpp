@@ -9,6 +9,7 @@
 
 #include "pcdd/errors.hpp"
 #include "pcdd/kernel.hpp"
+#include "pcdd/number_text.hpp"
 #include "porosity_pair_sums.hpp"
 
 namespace pcdd {
@@ -134,7 +135,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
   require_positive("h", o.h);
   if (!(o.porosity_floor >= 0.0 && o.porosity_floor < 1.0))
     throw InvalidArgument("porosity_floor",
-                          "must lie in [0, 1), got " + std::to_string(o.porosity_floor));
+                          "must lie in [0, 1), got " + number_text(o.porosity_floor));
   if (o.dim == 2) {
     if (o.slab_normal_axis < 0 || o.slab_normal_axis > 2)
       throw InvalidArgument("slab_normal_axis",

@@ -58,6 +58,7 @@
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/coupling/coupling_settings.hpp"
 #include "pcdd/coupling/socket_transport.hpp"
+#include "pcdd/number_text.hpp"
 #include "pcdd_liggghts/in_process.hpp"
 #include "socket_cfd.h"
 #include "update.h"
@@ -107,7 +108,7 @@ void check_reply(const coupling::ParticleState& sent, const coupling::FluidAtPar
                                     std::to_string(fl.id[j]) + " where particle id " +
                                     std::to_string(sent.id[j]) + " was sent (same order expected)");
     if (!(fl.beta[j] >= 0.0) || !std::isfinite(fl.beta[j]))
-      throw coupling::ProtocolError("the peer sent beta = " + std::to_string(fl.beta[j]) +
+      throw coupling::ProtocolError("the peer sent beta = " + number_text(fl.beta[j]) +
                                     " for particle id " + std::to_string(sent.id[j]) +
                                     " (must be finite and >= 0)");
   }
@@ -270,7 +271,7 @@ void FixCouplingPcdd::init() {
   }
   if (coupled_ && update->dt != dem_dt_)
     fatal(error, std::string(kStyle) + ": the timestep changed after the handshake (" +
-                     std::to_string(dem_dt_) + " s agreed, now " + std::to_string(update->dt) +
+                     number_text(dem_dt_) + " s agreed, now " + number_text(update->dt) +
                      " s)");
   // Forces added after this fix would not be in F_o and would be overwritten when end_of_step
   // sets the force of the next half kick: refuse them, naming the fix.

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/number_text.hpp"
 
 namespace pcdd {
 namespace foam {
@@ -30,8 +31,8 @@ std::string InProcessParticleSource::describe() const {
 const ParticleSet& InProcessParticleSource::particles(double, double dt) {
   if (!(std::abs(dt - settings_.cfd_time_step) <= 1e-12 * settings_.cfd_time_step))
     throw coupling::CouplingError("the gas time step changed from " +
-                                  std::to_string(settings_.cfd_time_step) + " s to " +
-                                  std::to_string(dt) + " s; a coupled run needs a fixed time step");
+                                  number_text(settings_.cfd_time_step) + " s to " +
+                                  number_text(dt) + " s; a coupled run needs a fixed time step");
   if (!in_step_)
     throw coupling::CouplingError("the gas solver asked for particles outside a coupling step");
   return set_;

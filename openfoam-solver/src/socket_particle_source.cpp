@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/number_text.hpp"
 #include "pcdd/coupling/participant.hpp"
 #include "pcdd/coupling/socket_transport.hpp"
 
@@ -140,8 +141,8 @@ void SocketParticleSource::receive_state() {
 
 const ParticleSet& SocketParticleSource::particles(double, double dt) {
   if (!(std::abs(dt - settings_.cfd_time_step) <= 1e-12 * settings_.cfd_time_step)) {
-    fail("the gas time step changed from " + std::to_string(settings_.cfd_time_step) + " s to " +
-         std::to_string(dt) + " s; a coupled run needs a fixed time step");
+    fail("the gas time step changed from " + number_text(settings_.cfd_time_step) + " s to " +
+         number_text(dt) + " s; a coupled run needs a fixed time step");
   }
   if (need_state_) receive_state();
   return set_;
