@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <iostream>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -91,7 +92,11 @@ std::unique_ptr<SocketTransport> SocketTransport::connect(const std::string& end
     throw CouplingError("endpoint '" + endpoint + "': a connecting side needs a port");
   const auto deadline = deadline_after(options.connect_timeout);
   for (;;) {
-    const int fd = ::socket(e.unix_socket ? AF_UNIX : AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    // Non-blocking: a listener whose backlog is full (strays, or a peer not yet accepting)
+    // drops the SYN, and a blocking connect would wait for the kernel's SYN retries (about
+    // two minutes) whatever the connect time-out says.
+    const int fd = ::socket(e.unix_socket ? AF_UNIX : AF_INET,
+                            SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     if (fd < 0) throw CouplingError(sys_error("socket"));
     int rc;
     if (e.unix_socket) {
@@ -101,7 +106,27 @@ std::unique_ptr<SocketTransport> SocketTransport::connect(const std::string& end
       const sockaddr_in a = tcp_address(e, endpoint);
       rc = ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a);
     }
+    if (rc != 0 && errno == EINPROGRESS) {
+      pollfd p{fd, POLLOUT, 0};
+      int r;
+      do r = ::poll(&p, 1, ms_left(deadline));
+      while (r < 0 && errno == EINTR);
+      if (r == 0) {
+        ::close(fd);
+        throw TimeoutError("connect to '" + endpoint + "' did not complete within " +
+                           std::to_string(options.connect_timeout) +
+                           " s (connect time-out): something listens there but accepts nothing");
+      }
+      int err = 0;
+      socklen_t len = sizeof err;
+      if (r < 0) err = errno;
+      else if (::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len) != 0) err = errno;
+      errno = err;
+      rc = err == 0 ? 0 : -1;
+    }
     if (rc == 0) {
+      // Blocking again: reads and writes poll for their own time-outs.
+      ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
       if (!e.unix_socket) {
         const int one = 1;  // frames are small and latency-bound: no Nagle delay
         ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);

@@ -10,9 +10,11 @@
 #include <functional>
 #include <mutex>
 #include <netinet/in.h>
+#include <csignal>
 #include <random>
 #include <sys/socket.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -285,4 +287,55 @@ TEST(StrayConnections, OnlyStraysIsAConnectTimeoutCountingThem) {
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 3.0);
   ::close(silent);
   ::close(http);
+}
+
+// Strays that fill the backlog of a listener not (yet) in accept(): the kernel drops the real
+// peer's SYN, and its connect must end at its own connect time-out (TimeoutError naming the
+// endpoint), not block for the kernel's SYN retries (about two minutes). The connecting side
+// runs in a child process, so a blocking connect cannot hang the test (killed after 10 s).
+TEST(StrayConnections, FullBacklogEndsTheConnectAtItsTimeOut) {
+  SocketListener listener("tcp:127.0.0.1:0");
+  const std::string ep = listener.endpoint();
+  const int port = std::stoi(ep.substr(ep.rfind(':') + 1));
+  std::vector<int> strays;
+  for (int i = 0; i < 40; ++i) {  // more than the backlog (16, +1 on Linux)
+    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
+    ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);  // EINPROGRESS for the dropped
+    strays.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto t0 = Clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    int code = 3;
+    try {
+      SocketOptions o;
+      o.connect_timeout = 0.5;
+      SocketTransport::connect(ep, o);
+      code = 1;  // connected through a full backlog?
+    } catch (const TimeoutError& e) {
+      code = std::string(e.what()).find(ep) != std::string::npos ? 0 : 2;
+    } catch (...) {
+    }
+    _exit(code);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (Clock::now() - t0 > std::chrono::seconds(10)) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      ADD_FAILURE() << "connect blocked beyond its 0.5 s connect time-out";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  for (int fd : strays) ::close(fd);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: connected, 2: time-out not naming the endpoint, 3: other";
+  EXPECT_LT(seconds, 3.0);
 }
