@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plots of pcdd-riser-stats outputs (PNG): the time-averaged axial porosity profile, the
-cross-sectional porosity at the bottom and the top vs time, and the dense-cluster count; with
+cross-sectional porosity at the bottom and the top vs time, the dense-cluster count, the radial
+profile next to Zhang et al.'s and the wall/centre strips vs time (radial_profile.png); with
 an outlet flux file of fix riser/feed also the outlet solid mass flux vs time; with --gas the
 velocities of the bottom zone (bottom_velocity.png): the particles of the last dump frame
 (STATS_DIR/bottom_velocity.dat of pcdd-riser-stats) next to the gas velocity of an OpenFOAM time
@@ -71,10 +72,55 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(d, "porosity_vs_time.png"), dpi=120)
     print(f"wrote {d}/axial_profile.png and {d}/porosity_vs_time.png")
+    plot_radial(d, title)
     if len(args) > 2:
         plot_outlet_flux(args[2], d, title)
     if gas_dir is not None:
         plot_bottom_velocity(d, gas_dir, title)
+
+
+def zhang(mean, phi):
+    """Zhang, Tung & Johnsson (1991): eps(phi) = mean^(0.191 + phi^2.5 + 3 phi^11), phi = r/R."""
+    return mean ** (0.191 + abs(phi) ** 2.5 + 3.0 * abs(phi) ** 11)
+
+
+def plot_radial(d, title):
+    """radial_profile.dat (time-averaged porosity across the width at one height) next to
+    Zhang et al.'s core-annulus profile for the same mean, and wall_centre.dat (the strips at
+    the two walls and either side of the centre against time): radial_profile.png."""
+    path = os.path.join(d, "radial_profile.dat")
+    wall = os.path.join(d, "wall_centre.dat")
+    if not os.path.exists(path) or not os.path.exists(wall):
+        return
+    r, e = table(path)
+    height = ""
+    for line in open(path):
+        m = re.search(r"y = ([0-9.eE+-]+) mm", line)
+        if m:
+            height = f" at y = {m.group(1)} mm"
+            break
+    mean = sum(e) / len(e)
+    fine = [-1 + k / 100 for k in range(201)]
+    tw, w0, c0, c1, w1 = table(wall)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.8))
+    a1.plot(r, e, "o-", ms=4, label="measured, time-averaged")
+    a1.plot(fine, [zhang(mean, f) for f in fine], "--", lw=1,
+            label=f"Zhang et al. (1991), mean {mean:.4f}")
+    a1.set_xlabel("r/R")
+    a1.set_ylabel("porosity (3D-equivalent)")
+    a1.set_title(title + height, fontsize=9)
+    a1.legend(fontsize=8)
+    ms = [1e3 * v for v in tw]
+    a2.plot(ms, w0, "-", lw=1, label="wall, r/R = -0.95")
+    a2.plot(ms, w1, "-", lw=1, label="wall, r/R = +0.95")
+    a2.plot(ms, [(a + b) / 2 for a, b in zip(c0, c1)], "-", lw=1.5, label="centre, |r/R| = 0.05")
+    a2.set_xlabel("time [ms]")
+    a2.set_ylabel("strip porosity")
+    a2.set_title("wall and centre strips" + height, fontsize=9)
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "radial_profile.png"), dpi=120)
+    print(f"wrote {d}/radial_profile.png")
 
 
 def plot_outlet_flux(path, d, title, bins=50):
