@@ -12,6 +12,7 @@ add_library(pcdd_liggghts SHARED
   src/in_process.cpp
   src/coupling_startup_checks.cpp
   src/particle_state_checks.cpp
+  src/wall_checks.cpp
   src/fix_riser_feed.cpp)
 add_library(pcdd::liggghts ALIAS pcdd_liggghts)
 target_include_directories(pcdd_liggghts

@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "coupling_startup_checks.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_mesh_surface.h"
 #include "fix_property_global.h"
@@ -25,6 +26,7 @@
 #include "private_member_access.hpp"
 #include "tri_mesh.h"
 #include "update.h"
+#include "wall_checks.hpp"
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::FixConst;
@@ -71,6 +73,7 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
     in.fail("needs a granular atom style (atom_style granular / sphere) with radius and mass");
 
   bool h0_given = false;
+  std::vector<WallSpec> wall_specs;  // the walls so far, for wall_problem()
   while (!in.done()) {
     const std::string kw = in.keyword();
     if (kw == "s_max") {
@@ -99,6 +102,10 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
                 "'");
       }
       w.law.hamaker_constant = in.non_negative("wall " + kind + " hamaker constant");
+      const WallSpec spec{kind, w.position, w.cx, w.cy, w.mesh_id};
+      const std::string why = wall_problem(spec, wall_specs, domain->boxlo, domain->boxhi);
+      if (!why.empty()) in.fail("keyword 'wall': " + why);
+      wall_specs.push_back(spec);
       walls_.push_back(w);
     } else if (kw == "check") {
       const std::string mode = in.word("check");

@@ -19,6 +19,7 @@
 #include "neighbor.h"
 #include "pcdd/errors.hpp"
 #include "update.h"
+#include "wall_checks.hpp"
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::FixConst;
@@ -65,6 +66,7 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
   bool h_given = false, thickness_given = false;
   options_.dim = 3;
   options_.slab_normal_axis = 2;
+  std::vector<WallSpec> wall_specs;  // the walls so far, for wall_problem()
   while (!in.done()) {
     const std::string kw = in.keyword();
     if (kw == "h") {
@@ -122,6 +124,10 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
       } else {
         in.fail("keyword 'wall' expects xplane, yplane, zplane or zcylinder, got '" + kind + "'");
       }
+      const WallSpec spec{kind, w.position, w.cx, w.cy, ""};
+      const std::string why = wall_problem(spec, wall_specs, domain->boxlo, domain->boxhi);
+      if (!why.empty()) in.fail("keyword 'wall': " + why);
+      wall_specs.push_back(spec);
       walls_.push_back(w);
     } else {
       in.fail("unknown keyword '" + kw +

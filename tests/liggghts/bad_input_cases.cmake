@@ -27,6 +27,9 @@ pcdd_bad_input(cohesion.wall_mesh_unknown_id "${_coh} s_max 1e-6 wall mesh nosuc
 pcdd_bad_input(cohesion.wall_mesh_not_a_mesh "${_coh} s_max 1e-6 wall mesh m1 1e-20" "keyword 'wall mesh': 'm1' is not the ID of a fix mesh/surface")
 pcdd_bad_input(cohesion.wall_mesh_hamaker_negative "${_coh} s_max 1e-6 wall mesh m1 -1e-20" "keyword 'wall mesh hamaker constant' must not be negative")
 pcdd_bad_input(cohesion.wall_position_not_a_number "${_coh} s_max 1e-6 wall xplane left 1e-20" "keyword 'wall xplane position' expects a number")
+pcdd_bad_input(cohesion.wall_twice "${_coh} s_max 1e-6 wall xplane 0 1e-20 wall xplane 0 2e-20" "keyword 'wall': 'wall xplane 0' is given twice")
+pcdd_bad_input(cohesion.wall_cylinder_twice "${_coh} s_max 1e-6 wall zcylinder 1e-3 0 0 1e-20 wall zcylinder 1e-3 0 0 1e-20" "keyword 'wall': 'wall zcylinder 0.001 0 0' is given twice")
+pcdd_bad_input(cohesion.wall_outside_box "${_coh} s_max 1e-6 wall yplane -0.5 1e-20" "keyword 'wall': 'wall yplane -0.5' lies outside the simulation box (y from 0 to 0.001)")
 pcdd_bad_input(cohesion.wall_hamaker_missing "${_coh} s_max 1e-6 wall xplane 0.0" "keyword 'wall xplane hamaker constant' needs a value")
 pcdd_bad_input(cohesion.wall_hamaker_negative "${_coh} s_max 1e-6 wall yplane 0.0 -1e-20" "keyword 'wall yplane hamaker constant' must not be negative")
 pcdd_bad_input(cohesion.wall_cylinder_radius_negative "${_coh} s_max 1e-6 wall zcylinder -1e-3 0 0 1e-20" "keyword 'wall zcylinder radius' must be positive")
@@ -81,5 +84,8 @@ pcdd_bad_input(porosity.floor_negative "${_por} h 1.35e-4 ${_ok2d} floor -0.1" "
 pcdd_bad_input(porosity.floor_above_one "${_por} h 1.35e-4 ${_ok2d} floor 1.2" "keyword 'floor' must be below 1")
 pcdd_bad_input(porosity.wall_misspelled "${_por} h 1.35e-4 ${_ok2d} wall plane 0" "keyword 'wall' expects xplane, yplane, zplane or zcylinder, got 'plane'")
 pcdd_bad_input(porosity.wall_position_not_a_number "${_por} h 1.35e-4 ${_ok2d} wall xplane left" "keyword 'wall xplane position' expects a number")
+# A wall twice (its mirrors would count twice) or outside the box (x 0 to 1e-3 in in.bad_input).
+pcdd_bad_input(porosity.wall_twice "${_por} h 1.35e-4 ${_ok2d} wall xplane 0 wall yplane 0 wall xplane 0.0" "keyword 'wall': 'wall xplane 0' is given twice")
+pcdd_bad_input(porosity.wall_outside_box "${_por} h 1.35e-4 ${_ok2d} wall xplane 2.5e-3" "keyword 'wall': 'wall xplane 0.0025' lies outside the simulation box (x from 0 to 0.001)")
 pcdd_bad_input(porosity.wall_along_slab_normal "${_por} h 1.35e-4 ${_ok2d} wall zplane 0" "keyword 'wall': a plane normal to the slab normal")
 pcdd_bad_input(porosity.periodic_slab_normal "${_por} h 1.35e-4 ${_ok2d}" "keyword 'normal'" "bz=p")
