@@ -15,6 +15,7 @@
 #include "modify.h"
 #include "pair_gran.h"
 #include "pcdd/errors.hpp"
+#include "pcdd/number_text.hpp"
 #include "pcdd/stability.hpp"
 
 using namespace LAMMPS_NS;
@@ -23,12 +24,6 @@ namespace pcdd::liggghts {
 namespace {
 
 constexpr const char* kCaller = "fix coupling/pcdd";
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 // The lightest particle of each type (index 1..ntypes), over all ranks: its mass and radius.
 // mass = +inf for a type without particles.
@@ -131,10 +126,10 @@ TimeScale contact_time_scale(LAMMPS* lmp, double impact_velocity) {
         std::string damping = "undamped";
         if (gn_abs && !gn) {
           gamma = gn_abs->compute_array(i - 1, j - 1);
-          damping = "gamman_abs " + num(gamma) + " kg/s";
+          damping = "gamman_abs " + number_text(gamma, 10) + " kg/s";
         } else if (gn && !gn_abs) {
           gamma = gn->compute_array(i - 1, j - 1) * meff;
-          damping = "gamman*m_eff " + num(gamma) + " kg/s";
+          damping = "gamman*m_eff " + number_text(gamma, 10) + " kg/s";
         } else if (gn && gn_abs) {
           damping = "undamped (both gamman and gamman_abs defined)";
         }
@@ -143,15 +138,15 @@ TimeScale contact_time_scale(LAMMPS* lmp, double impact_velocity) {
           gamma = 0.0;
         }
         tc = linear_contact_time_from_damping(k, gamma, meff);
-        what = "kn " + num(k) + " N/m, " + damping;
+        what = "kn " + number_text(k, 10) + " N/m, " + damping;
       } else {
         const double yi = ym->compute_vector(i - 1), yj = ym->compute_vector(j - 1);
         const double ni = pr->compute_vector(i - 1), nj = pr->compute_vector(j - 1);
         const double ystar = effective_youngs_modulus(yi, ni, yj, nj);
         if (model == "hertz") {
           tc = hertz_contact_time(meff, reff, ystar, impact_velocity);
-          what = "Y* " + num(ystar) + " Pa, R_eff " + num(reff) + " m, elastic, impact velocity " +
-                 num(impact_velocity) + " m/s";
+          what = "Y* " + number_text(ystar, 10) + " Pa, R_eff " + number_text(reff, 10) + " m, elastic, impact velocity " +
+                 number_text(impact_velocity, 10) + " m/s";
         } else {
           // LIGGGHTS' hooke: kn from Y* and its characteristicVelocity (which it requires;
           // impact_velocity only if there is none), damping from e.
@@ -162,14 +157,14 @@ TimeScale contact_time_scale(LAMMPS* lmp, double impact_velocity) {
           const double k =
               16.0 / 15.0 * sq * ystar * std::pow(15.0 * meff * vc * vc / (16.0 * sq * ystar), 0.2);
           tc = linear_contact_time(k, e, meff);
-          what = "kn " + num(k) + " N/m from Y* " + num(ystar) + " Pa at characteristic velocity " +
-                 num(vc) + " m/s, restitution " + num(e);
+          what = "kn " + number_text(k, 10) + " N/m from Y* " + number_text(ystar, 10) + " Pa at characteristic velocity " +
+                 number_text(vc, 10) + " m/s, restitution " + number_text(e, 10);
         }
       }
       if (tc < out.value) {
         out.available = true;
         out.value = tc;
-        out.what = "pair gran model " + model + ", " + types(i, j) + ", m_eff " + num(meff) +
+        out.what = "pair gran model " + model + ", " + types(i, j) + ", m_eff " + number_text(meff, 10) +
                    " kg, " + what;
       }
     }
@@ -205,8 +200,8 @@ TimeScale vdw_time_scale_at_h0(LAMMPS* lmp, const FixCohesionHamaker& fix) {
       if (t < out.value) {
         out.available = true;
         out.value = t;
-        out.what = "particle-particle, " + types(i, j) + ", A " + num(law.hamaker_constant) +
-                   " J, H0 " + num(law.h0) + " m, k_vdW " + num(k) + " N/m, m_eff " + num(meff) + " kg";
+        out.what = "particle-particle, " + types(i, j) + ", A " + number_text(law.hamaker_constant, 10) +
+                   " J, H0 " + number_text(law.h0, 10) + " m, k_vdW " + number_text(k, 10) + " N/m, m_eff " + number_text(meff, 10) + " kg";
       }
     }
   for (const auto& wall : vdw->walls()) {
@@ -219,8 +214,8 @@ TimeScale vdw_time_scale_at_h0(LAMMPS* lmp, const FixCohesionHamaker& fix) {
         out.available = true;
         out.value = t;
         out.what = "particle-wall, type " + std::to_string(i) + ", A " +
-                   num(wall.law.hamaker_constant) + " J, H0 " + num(wall.law.h0) + " m, k_vdW " +
-                   num(k) + " N/m, m " + num(light.mass[i]) + " kg";
+                   number_text(wall.law.hamaker_constant, 10) + " J, H0 " + number_text(wall.law.h0, 10) + " m, k_vdW " +
+                   number_text(k, 10) + " N/m, m " + number_text(light.mass[i], 10) + " kg";
       }
     }
   }

@@ -22,6 +22,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "pcdd/errors.hpp"
+#include "pcdd/number_text.hpp"
 #include "pcdd/triangle_distance.hpp"
 #include "private_member_access.hpp"
 #include "tri_mesh.h"
@@ -44,27 +45,12 @@ template struct Robber<NeighborTriggerTag, &Neighbor::triggersq>;
 namespace {
 const char* const kStyle = "fix cohesion/hamaker";
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 // Steps per contact time at which the DEM-only contact check warns (core's 20 steps per
 // contact, pcdd::kDefaultStepsPerTimeScale) and stops (5): fix coupling/pcdd's check (a),
 // whose file holds the same two numbers (liggghts-plugin/doc/fix_coupling_pcdd.txt).
 constexpr double kContactAdvisedStepsPerTimeScale = 20.0;
 constexpr double kContactStopStepsPerTimeScale = 5.0;
 
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string g10(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 }  // namespace
 
 FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
@@ -120,8 +106,8 @@ FixCohesionHamaker::FixCohesionHamaker(LAMMPS* lmp, int narg, char** arg) : Fix(
   if (s_max_ < 0.0)
     in.fail("keyword 's_max' (outer cut-off of the van der Waals force) is required");
   if (!(s_max_ > h0_))
-    in.fail("keyword 's_max' (" + fmt(s_max_) + ") must be larger than keyword 'h0' (" +
-            fmt(h0_) + (h0_given ? ")" : ", the default)"));
+    in.fail("keyword 's_max' (" + number_text(s_max_) + ") must be larger than keyword 'h0' (" +
+            number_text(h0_) + (h0_given ? ")" : ", the default)"));
   try {
     for (Wall& w : walls_) {
       w.law.h0 = h0_;
@@ -176,7 +162,7 @@ void FixCohesionHamaker::read_hamaker_constants() {
       const double a = property->compute_array(i - 1, j - 1);
       if (!(a >= 0.0) || !std::isfinite(a))
         fatal(error, "fix cohesion/hamaker: hamakerConstant for types " + std::to_string(i) +
-                           " " + std::to_string(j) + " must be >= 0, got " + fmt(a));
+                           " " + std::to_string(j) + " must be >= 0, got " + number_text(a));
       pair_law_[i * (ntypes_ + 1) + j].hamaker_constant = a;
       if (a > 0.0) any_pair_ = true;
     }
@@ -213,10 +199,10 @@ void FixCohesionHamaker::init() {
   // Pairs that can come within s_max before the next build are all listed only if the skin
   // exceeds s_max and rebuilds are triggered at half of (skin - s_max) displacement (setup()).
   if (any_pair_ && !(neighbor->skin > s_max_))
-    fatal(error, "fix cohesion/hamaker: the neighbour skin (" + fmt(neighbor->skin) +
-                       ") must be larger than keyword 's_max' (" + fmt(s_max_) +
+    fatal(error, "fix cohesion/hamaker: the neighbour skin (" + number_text(neighbor->skin) +
+                       ") must be larger than keyword 's_max' (" + number_text(s_max_) +
                        ") so that the neighbour list reaches the outer cut-off; use e.g. "
-                       "'neighbor " + fmt(2.0 * s_max_) + " bin'");
+                       "'neighbor " + number_text(2.0 * s_max_) + " bin'");
   if (any_pair_ && comm->me == 0 &&
       (neighbor->every != 1 || neighbor->delay != 0 || neighbor->dist_check != 1))
     error->warning(FLERR, "fix cohesion/hamaker: use 'neigh_modify delay 0 every 1 check yes' "
@@ -292,28 +278,28 @@ void FixCohesionHamaker::compare_dem_step(const TimeScale& scale, const std::str
   const double advised = scale.value / advised_steps;
   const double stop = scale.value / stop_steps;
   const std::string line = std::string(kStyle) + ": check " + limit + ": " + symbol + " = " +
-                           g10(scale.value) + " s (" + scale.what + "); DEM step " + g6(dt) +
-                           " s = " + symbol + "/" + g6(steps) + " (advised <= " + symbol + "/" +
-                           g6(advised_steps) + " = " + g6(advised) + " s, stop limit " + symbol +
-                           "/" + g6(stop_steps) + " = " + g6(stop) + " s)";
+                           number_text(scale.value, 10) + " s (" + scale.what + "); DEM step " + number_text(dt) +
+                           " s = " + symbol + "/" + number_text(steps) + " (advised <= " + symbol + "/" +
+                           number_text(advised_steps) + " = " + number_text(advised) + " s, stop limit " + symbol +
+                           "/" + number_text(stop_steps) + " = " + number_text(stop) + " s)";
   if (comm->me == 0) {
     if (screen) fprintf(screen, "%s\n", line.c_str());
     if (logfile) fprintf(logfile, "%s\n", line.c_str());
   }
   if (steps < stop_steps && check_mode_ == CheckMode::error)
-    fatal(error, std::string(kStyle) + ": the DEM step " + g6(dt) +
+    fatal(error, std::string(kStyle) + ": the DEM step " + number_text(dt) +
                      " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
-                     g6(stop_steps) + " = " + g6(stop) + " s (" + symbol + " = " +
-                     g6(scale.value) + " s, " + why + "); the largest safe DEM step is " +
-                     g6(stop) + " s (advised " + g6(advised) +
+                     number_text(stop_steps) + " = " + number_text(stop) + " s (" + symbol + " = " +
+                     number_text(scale.value) + " s, " + why + "); the largest safe DEM step is " +
+                     number_text(stop) + " s (advised " + number_text(advised) +
                      " s): reduce the timestep, or use keyword 'check warn' to run anyway");
   if (steps < advised_steps && comm->me == 0) {
-    std::string text = std::string(kStyle) + ": the DEM step " + g6(dt) +
+    std::string text = std::string(kStyle) + ": the DEM step " + number_text(dt) +
                        " s exceeds the advised limit of the " + limit + ", " + symbol + "/" +
-                       g6(advised_steps) + " = " + g6(advised) + " s (" + symbol + " = " +
-                       g6(scale.value) + " s is resolved by " + g6(steps) + " steps)";
+                       number_text(advised_steps) + " = " + number_text(advised) + " s (" + symbol + " = " +
+                       number_text(scale.value) + " s is resolved by " + number_text(steps) + " steps)";
     if (steps < stop_steps)
-      text += ", and its stop limit " + symbol + "/" + g6(stop_steps) + " = " + g6(stop) +
+      text += ", and its stop limit " + symbol + "/" + number_text(stop_steps) + " = " + number_text(stop) +
               " s (" + why + ")";
     error->warning(FLERR, text.c_str());
   }

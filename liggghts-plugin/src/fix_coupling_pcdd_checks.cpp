@@ -15,6 +15,7 @@
 #include "error.h"
 #include "fix_coupling_pcdd.h"
 #include "pcdd/stability.hpp"
+#include "pcdd/number_text.hpp"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -41,16 +42,6 @@ constexpr double kContactStopSteps = 5.0;
 constexpr double kVdwAdvisedSteps = kPi;
 constexpr double kVdwStopSteps = kPi / 2.0;
 
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string g10(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 }  // namespace
 
 void FixCouplingPcdd::info(const std::string& line) const {
@@ -65,25 +56,25 @@ void FixCouplingPcdd::check_limit(const std::string& limit, const std::string& s
                                   const std::string& why_stop) {
   const double dt = update->dt;
   const double steps = time_scale / dt;
-  info(std::string(kStyle) + ": check " + limit + ": " + symbol + " = " + g10(time_scale) +
-       " s (" + how + "); DEM step " + g6(dt) + " s = " + symbol + "/" + g6(steps) +
-       " (advised <= " + symbol + "/" + g6(advised_steps) + ", stop limit " + symbol + "/" +
-       g6(stop_steps) + ")");
+  info(std::string(kStyle) + ": check " + limit + ": " + symbol + " = " + number_text(time_scale, 10) +
+       " s (" + how + "); DEM step " + number_text(dt) + " s = " + symbol + "/" + number_text(steps) +
+       " (advised <= " + symbol + "/" + number_text(advised_steps) + ", stop limit " + symbol + "/" +
+       number_text(stop_steps) + ")");
   if (steps < stop_steps && check_mode_ == CheckMode::error)
-    fail("check error: the DEM step " + g6(dt) +
+    fail("check error: the DEM step " + number_text(dt) +
                      " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
-                     g6(stop_steps) + " = " + g6(time_scale / stop_steps) +
+                     number_text(stop_steps) + " = " + number_text(time_scale / stop_steps) +
                      " s, the largest DEM step it allows (" + symbol +
-                     " = " + g6(time_scale) + " s, " + why_stop +
+                     " = " + number_text(time_scale) + " s, " + why_stop +
                      "); reduce the timestep, or use 'check warn' to run anyway");
   if (steps < advised_steps && comm->me == 0) {
-    std::string text = std::string(kStyle) + ": the DEM step " + g6(dt) +
+    std::string text = std::string(kStyle) + ": the DEM step " + number_text(dt) +
                        " s exceeds the advised limit of the " + limit + ", " + symbol + "/" +
-                       g6(advised_steps) + " = " + g6(time_scale / advised_steps) + " s (" +
-                       symbol + " = " + g6(time_scale) + " s is resolved by " + g6(steps) +
+                       number_text(advised_steps) + " = " + number_text(time_scale / advised_steps) + " s (" +
+                       symbol + " = " + number_text(time_scale) + " s is resolved by " + number_text(steps) +
                        " steps)";
     if (steps < stop_steps)
-      text += ", and its stop limit " + symbol + "/" + g6(stop_steps) + " (" + why_stop + ")";
+      text += ", and its stop limit " + symbol + "/" + number_text(stop_steps) + " (" + why_stop + ")";
     error->warning(FLERR, text.c_str());
   }
 }
@@ -135,16 +126,16 @@ void FixCouplingPcdd::check_relaxation_time() {
     return;
   }
   const double dt_cfd = steps_per_coupling_ * update->dt;
-  info(std::string(kStyle) + ": check relaxation time: tau_min = " + g10(tau_all) +
+  info(std::string(kStyle) + ": check relaxation time: tau_min = " + number_text(tau_all, 10) +
        " s (shortest m/beta, beta of the first reply" +
        (no_drag_all ? ", " + std::to_string(no_drag_all) + " particles without drag" : "") +
-       "); coupling interval " + g6(dt_cfd) + " s = " + g6(dt_cfd / tau_all) +
-       " tau_min, DEM step " + g6(update->dt) + " s = " + g6(update->dt / tau_all) +
+       "); coupling interval " + number_text(dt_cfd) + " s = " + number_text(dt_cfd / tau_all) +
+       " tau_min, DEM step " + number_text(update->dt) + " s = " + number_text(update->dt / tau_all) +
        " tau_min (informative: the analytic drag step is stable for any step)");
   if (dt_cfd > tau_all && comm->me == 0)
-    error->warning(FLERR, (std::string(kStyle) + ": the coupling interval " + g6(dt_cfd) +
+    error->warning(FLERR, (std::string(kStyle) + ": the coupling interval " + number_text(dt_cfd) +
                            " s exceeds the shortest particle relaxation time tau_min = " +
-                           g6(tau_all) + " s: beta and u are held over the interval, so such "
+                           number_text(tau_all) + " s: beta and u are held over the interval, so such "
                            "particles reach their slip equilibrium within one interval and the "
                            "gas learns of their response one interval late (the DEM side stays "
                            "stable; the coupling is first order in the interval)").c_str());

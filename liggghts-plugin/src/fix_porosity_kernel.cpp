@@ -18,6 +18,7 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "pcdd/errors.hpp"
+#include "pcdd/number_text.hpp"
 #include "update.h"
 #include "wall_checks.hpp"
 
@@ -28,12 +29,6 @@ namespace pcdd::liggghts {
 namespace {
 const char* const kStyle = "fix porosity/kernel";
 constexpr double kPi = 3.14159265358979323846;
-
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 // pcdd::core names its option fields; tell the user the keyword instead.
 std::string keyword_of(const std::string& field) {
@@ -105,11 +100,11 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
       }
     } else if (kw == "fill") {
       fill_ = in.positive("fill");
-      if (fill_ > 1.0) in.fail("keyword 'fill' (filling ratio) must be in (0, 1], got " + fmt(fill_));
+      if (fill_ > 1.0) in.fail("keyword 'fill' (filling ratio) must be in (0, 1], got " + number_text(fill_, 10));
     } else if (kw == "floor") {
       options_.porosity_floor = in.non_negative("floor");
       if (options_.porosity_floor >= 1.0)
-        in.fail("keyword 'floor' must be below 1, got " + fmt(options_.porosity_floor));
+        in.fail("keyword 'floor' must be below 1, got " + number_text(options_.porosity_floor, 10));
     } else if (kw == "wall") {
       const std::string kind = in.word("wall");
       PendingWall w{};
@@ -231,13 +226,13 @@ void FixPorosityKernel::restart(char* buf) {
   const bool format1 = list[kFormat] == 1.0;
   if (list[kFormat] != kRestartFormat && !format1)
     fatal(error, "fix porosity/kernel: the restart file's state of fix " + std::string(id) +
-                     " has format " + fmt(list[kFormat]) + ", this build reads formats 1 and " +
-                     fmt(kRestartFormat));
+                     " has format " + number_text(list[kFormat], 10) + ", this build reads formats 1 and " +
+                     number_text(kRestartFormat, 10));
   std::memcpy(list, buf, sizeof(double) * (format1 ? kFormat1Size : kRestartSize));
   // λ belongs to the kernel it was calibrated with: refuse to carry it over to another one.
   auto mismatch = [&](const char* keyword, double stored, double now) {
-    fatal(error, std::string("fix porosity/kernel: keyword '") + keyword + "' is " + fmt(now) +
-                     " but fix " + id + " in the restart file had " + fmt(stored) +
+    fatal(error, std::string("fix porosity/kernel: keyword '") + keyword + "' is " + number_text(now, 10) +
+                     " but fix " + id + " in the restart file had " + number_text(stored, 10) +
                      "; its lambda belongs to that kernel: use the same settings, or another fix "
                      "ID to calibrate anew");
   };
@@ -262,12 +257,12 @@ void FixPorosityKernel::restart(char* buf) {
     line = "fix porosity/kernel: the restart file holds no lambda for fix " + std::string(id) +
            " (never evaluated): lambda as set by this command\n";
   } else if (!calibrate_) {
-    line = "fix porosity/kernel: lambda " + fmt(lambda_) + " given explicitly; the restart file's " +
-           fmt(list[kLambda]) + " is not used\n";
+    line = "fix porosity/kernel: lambda " + number_text(lambda_, 10) + " given explicitly; the restart file's " +
+           number_text(list[kLambda], 10) + " is not used\n";
   } else {
     lambda_ = list[kLambda];
     lambda_known_ = true;
-    line = "fix porosity/kernel: lambda = " + fmt(lambda_) +
+    line = "fix porosity/kernel: lambda = " + number_text(lambda_, 10) +
            " restored from the restart file (not recalibrated)\n";
   }
   if (comm->me == 0) {
@@ -334,9 +329,9 @@ void FixPorosityKernel::check_ghost_cutoff() const {
     const double width = atom->radius ? 0.5 * comm->cutghost[d] + 0.5 * neighbor->skin
                                       : comm->cutghost[d];
     if (width < needed * (1.0 - 1e-12))
-      fatal(error, "fix porosity/kernel: ghost atoms reach " + fmt(width) +
-                         " but the kernel support 3h plus the skin needs " + fmt(needed) +
-                         "; set 'communicate single cutoff " + fmt(2.0 * needed - neighbor->skin) + "'");
+      fatal(error, "fix porosity/kernel: ghost atoms reach " + number_text(width, 10) +
+                         " but the kernel support 3h plus the skin needs " + number_text(needed, 10) +
+                         "; set 'communicate single cutoff " + number_text(2.0 * needed - neighbor->skin, 10) + "'");
   }
 }
 
@@ -448,9 +443,9 @@ void FixPorosityKernel::store_porosity(std::size_t n_eval, bool gathered) {
     }
     lambda_known_ = true;
     if (comm->me == 0) {
-      const std::string line = "fix porosity/kernel: lambda = " + fmt(lambda_) +
-                               " calibrated on " + fmt(global[1]) + " particles, filling ratio " +
-                               fmt(fill) + (fill_ > 0.0 ? " (keyword 'fill')\n" : " (from the box)\n");
+      const std::string line = "fix porosity/kernel: lambda = " + number_text(lambda_, 10) +
+                               " calibrated on " + number_text(global[1], 10) + " particles, filling ratio " +
+                               number_text(fill, 10) + (fill_ > 0.0 ? " (keyword 'fill')\n" : " (from the box)\n");
       if (screen) std::fputs(line.c_str(), screen);
       if (logfile) std::fputs(line.c_str(), logfile);
     }
@@ -482,7 +477,7 @@ void FixPorosityKernel::store_porosity(std::size_t n_eval, bool gathered) {
     warned_clamp_ = true;
     error->warning(FLERR, ("fix porosity/kernel: " + std::to_string(clamped) +
                            " particle(s) raised to the porosity floor " +
-                           fmt(options_.porosity_floor) + " at step " +
+                           number_text(options_.porosity_floor, 10) + " at step " +
                            std::to_string(static_cast<long>(update->ntimestep)) +
                            " (counted in f_ID[2], f_ID[3] and at the end of the run)")
                               .c_str());
@@ -505,10 +500,10 @@ void FixPorosityKernel::warn_if_out_of_range() {
   const double d_mean = global[0] / global[1];
   const double h_in_d = options_.h / d_mean;
   if (!(h_in_d >= kHMinDiameters && h_in_d <= kHMaxDiameters))
-    error->warning(FLERR, ("fix porosity/kernel: keyword 'h' = " + fmt(options_.h) + " is " +
-                           fmt(h_in_d) + " mean particle diameters (" + fmt(d_mean) + " over " +
-                           fmt(global[1]) + " particles of the group), outside the sensible "
-                           "range " + fmt(kHMinDiameters) + " to " + fmt(kHMaxDiameters) +
+    error->warning(FLERR, ("fix porosity/kernel: keyword 'h' = " + number_text(options_.h, 10) + " is " +
+                           number_text(h_in_d, 10) + " mean particle diameters (" + number_text(d_mean, 10) + " over " +
+                           number_text(global[1], 10) + " particles of the group), outside the sensible "
+                           "range " + number_text(kHMinDiameters, 10) + " to " + number_text(kHMaxDiameters, 10) +
                            " diameters (usual: 2.5): " +
                            (h_in_d < kHMinDiameters
                                 ? "the kernel support 3h reaches only touching neighbours"
@@ -517,10 +512,10 @@ void FixPorosityKernel::warn_if_out_of_range() {
                            "; check its units")
                               .c_str());
   if (!(lambda_ >= kLambdaMin && lambda_ <= kLambdaMax))  // also a NaN from a damaged restart
-    error->warning(FLERR, ("fix porosity/kernel: lambda = " + fmt(lambda_) + " (" +
+    error->warning(FLERR, ("fix porosity/kernel: lambda = " + number_text(lambda_, 10) + " (" +
                            (!calibrate_ ? "keyword 'lambda'" : "calibrated or restored") +
-                           ") is outside the sensible range " + fmt(kLambdaMin) + " to " +
-                           fmt(kLambdaMax) +
+                           ") is outside the sensible range " + number_text(kLambdaMin, 10) + " to " +
+                           number_text(kLambdaMax, 10) +
                            ": lambda is about 1 where the particles fill their box; far from 1 "
                            "the kernel sums and the filling ratio do not describe the same bed "
                            "(units of h or thickness, a box much larger than the bed, keyword "
@@ -532,9 +527,9 @@ void FixPorosityKernel::post_run() {
   lost_.end_run(lmp, *this);
   if (comm->me != 0) return;
   const std::string line = "fix porosity/kernel: " + std::to_string(evaluations_) +
-                           " evaluations, lambda = " + fmt(lambda_) + ", " +
+                           " evaluations, lambda = " + number_text(lambda_, 10) + ", " +
                            std::to_string(clamped_total_) + " clamps to the floor " +
-                           fmt(options_.porosity_floor) + " in total\n";
+                           number_text(options_.porosity_floor, 10) + " in total\n";
   if (screen) std::fputs(line.c_str(), screen);
   if (logfile) std::fputs(line.c_str(), logfile);
 }

@@ -9,6 +9,7 @@
 
 #include "error.h"
 #include "lammps.h"
+#include "pcdd/number_text.hpp"
 
 namespace pcdd::liggghts {
 
@@ -65,13 +66,6 @@ const char* KeywordReader::take(const std::string& kw) {
 std::string KeywordReader::word(const std::string& kw) { return take(kw); }
 
 namespace {
-// std::to_string prints 1e-8 as "0.000000": %g keeps small values readable.
-std::string readable(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 std::string range_text(long lo, long hi) {
   return "from " + std::to_string(lo) + " to " + std::to_string(hi);
 }
@@ -92,14 +86,14 @@ double KeywordReader::number(const std::string& kw) {
 double KeywordReader::positive(const std::string& kw) {
   const double value = number(kw);
   if (!(value > 0.0))
-    fail("keyword '" + kw + "' must be positive, got " + readable(value));
+    fail("keyword '" + kw + "' must be positive, got " + number_text(value));
   return value;
 }
 
 double KeywordReader::non_negative(const std::string& kw) {
   const double value = number(kw);
   if (value < 0.0)
-    fail("keyword '" + kw + "' must not be negative, got " + readable(value));
+    fail("keyword '" + kw + "' must not be negative, got " + number_text(value));
   return value;
 }
 
