@@ -13,7 +13,6 @@ usage: count_calls.py STOCK_LIGGGHTS PCDD_LIGGGHTS UNIFORM_GAS_PEER PCDDFOAM WOR
 import argparse
 import os
 import re
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -60,24 +59,13 @@ def parse_callgrind(path):
 
 def main():
     p = argparse.ArgumentParser()
-    for name in ("stock", "pcdd", "peer", "foam", "workdir"):
-        p.add_argument(name)
+    rf.arguments(p)
     p.add_argument("--steps", type=int, default=800)
-    p.add_argument("--ratio", type=int, default=80)
     p.add_argument("--only", default=DEFAULT)
     p.add_argument("--gas", default="G,G_lin,pimple", help="gas-alone variants counted ('' = none)")
     p.add_argument("--gas-steps", type=int, default=20)
     a = p.parse_args()
-    rb.RATIO = a.ratio
-    os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    exe = {k: os.path.abspath(v) if os.sep in v else v
-           for k, v in dict(stock=a.stock, pcdd=a.pcdd, peer=a.peer, foam=a.foam).items()}
-    os.makedirs(a.workdir, exist_ok=True)
-    work = os.path.abspath(a.workdir)
-    data = os.path.join(work, "riser.data")
-    if not os.path.exists(data):
-        subprocess.run([sys.executable, rb.MAKE, "randomslab", data, "8230", "2.5e-3", "40e-3", "54e-6", "1"],
-                       check=True, stdout=subprocess.DEVNULL)
+    exe, work, data = rf.prepare(a)
     rf.WRAP = ["valgrind", "--tool=callgrind", "--toggle-collect=LAMMPS_NS::Verlet::run(int)",
                "--callgrind-out-file=callgrind.out", "--compress-strings=yes"]
     run_args = argparse.Namespace(time=a.steps * rb.DT_DEM)

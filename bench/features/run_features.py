@@ -218,15 +218,16 @@ SAME = [("stock", "plugin"), ("plugin", "coh0"), ("plugin", "thermo0"), ("plugin
         ("D", "D_dump"), ("E_off", "E_def"), ("E_off", "E_prog"), ("F", "F")]  # F vs F: the repeats among themselves
 
 
-def main():
-    p = argparse.ArgumentParser()
+def arguments(parser):
+    """The positional arguments both scripts take: the four programs and the work folder."""
     for name in ("stock", "pcdd", "peer", "foam", "workdir"):
-        p.add_argument(name)
-    p.add_argument("--time", type=float, default=0.004)
-    p.add_argument("--repeat", type=int, default=5)
-    p.add_argument("--ratio", type=int, default=80)
-    p.add_argument("--only", default=",".join(VARIANTS))
-    a = p.parse_args()
+        parser.add_argument(name)
+    parser.add_argument("--ratio", type=int, default=80)
+
+
+def prepare(a):
+    """The coupling ratio, OpenFOAM's etc/, absolute program paths, the work folder and the
+    tutorial's fill in it (written once): returns (programs, work folder, fill file)."""
     rb.RATIO = a.ratio
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     exe = {k: os.path.abspath(v) if os.sep in v else v
@@ -237,6 +238,17 @@ def main():
     if not os.path.exists(data):
         subprocess.run([sys.executable, rb.MAKE, "randomslab", data, "8230", "2.5e-3", "40e-3", "54e-6", "1"],
                        check=True, stdout=subprocess.DEVNULL)
+    return exe, work, data
+
+
+def main():
+    p = argparse.ArgumentParser()
+    arguments(p)
+    p.add_argument("--time", type=float, default=0.004)
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--only", default=",".join(VARIANTS))
+    a = p.parse_args()
+    exe, work, data = prepare(a)
     keys = a.only.split(",")
     bad = [k for k in keys if k not in VARIANTS]
     if bad:
