@@ -8,6 +8,8 @@ add_library(pcdd_liggghts SHARED
   src/fix_porosity_kernel.cpp
   src/fix_coupling_pcdd.cpp
   src/fix_coupling_pcdd_checks.cpp
+  src/fix_coupling_pcdd_restart.cpp
+  src/fix_coupling_pcdd_options.cpp
   src/socket_cfd.cpp
   src/in_process.cpp
   src/coupling_startup_checks.cpp

@@ -31,6 +31,8 @@
 
 #include "fix.h"
 #include "pcdd/coupling/exchange_data.hpp"
+#include "pcdd/drag_half_steps.hpp"
+#include "fix_coupling_pcdd_options.hpp"
 
 namespace pcdd::liggghts {
 
@@ -73,21 +75,11 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // each in one contiguous record per atom: the step's work is then a few cache lines per
   // particle (it was a 38-double row walked in five passes).
   //
-  // StepData: the gas data of the open coupling step, what the two analytic half steps of a DEM
-  // step need of them, and the drag impulse accumulated over the step. gain = φ Δt/(2m) with
-  // φ = pcdd::analytic_drag_factor(β, m, Δt/2), so that a half step is
-  //     Δv = gain · (β (u − v) + F_o)
-  // (the one expm1 and division of the step, computed once per particle and coupling step when
-  // the gas data arrive; again whenever the particle's mass differs from `mass`: mass 0 = not
-  // computed yet, e.g. a particle created during the step, which moves freely until the next).
-  struct StepData {
-    double beta;        // β [kg/s] (0: no gas data)
-    double gain;        // φ Δt/(2m) [s/kg]
-    double mass;        // the m gain was computed for [kg]
-    double u[3];        // gas velocity at the particle [m/s]
-    double f_gas[3];    // −V_p ∇p, the pressure-gradient force on the particle [N]
-    double impulse[3];  // drag impulse over the open coupling step [N s]
-  };
+  // StepData: the gas data of the open coupling step and the drag impulse accumulated over it
+  // (pcdd::ParticleGasData, core/include/pcdd/drag_half_steps.hpp: what the two analytic half
+  // steps of a DEM step read). mass 0 = gain not computed yet, e.g. a particle created during the
+  // step, which moves freely until the next.
+  using StepData = pcdd::ParticleGasData;
   // Kick: from post_force to end_of_step of one step, the analytic velocity at the step's time
   // (v_j) and the force for the next step's first half kick (f_R), and what end_of_step sets.
   struct Kick {
@@ -111,19 +103,12 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   static constexpr int kKickValues = static_cast<int>(sizeof(Kick) / sizeof(double));
   enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
   enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
-  // The gain of a half step Δt/2 = h for the particle's current β and mass m.
-  static void set_gain(StepData& s, double m, double h);
-
   void handshake();
   // Setup of a run resumed from a restart file at the step it was written: the stored F_o and
   // torque replace the ones LIGGGHTS' setup computed, for the particles whose state is unchanged.
   void use_stored_forces();
   void drag_step(bool left_half, bool right_half);
   void both_halves_step();  // drag_step's two halves in one pass, inside a coupling step
-  // One analytic half step of component k of a particle at `velocity` under F_o = f_raw:
-  // returns Δv and adds the drag impulse to the particle's and to `total`.
-  static double half_kick(StepData& s, int k, double velocity, double f_raw, double m, double h,
-                          double total[3]);
   template <class Kick1>
   void each_half_kick(Kick1 kick_one);  // kick_one(i, step, m, h, kick, total) per particle
   void left_half_kick();                 // drag_step's left half, in place
@@ -149,20 +134,12 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // Every rank: tells the CFD side why this side stops, then ERROR.
   [[noreturn]] void fail(const std::string& message);
 
-  enum class Transport { socket, inprocess };
-  Transport transport_ = Transport::socket;
+  using Transport = CouplingPcddOptions::Transport;
+  using CheckMode = CouplingPcddOptions::CheckMode;
+  const CouplingPcddOptions opt_;  // the keywords
   std::unique_ptr<CfdInProcess> socket_;  // transport socket: owned here
   CfdInProcess* cfd_ = nullptr;           // the CFD side (socket_, or the solver's object)
   std::string peer_name_;                 // for messages: the endpoint or "the in-process CFD solver"
-  std::string porosity_fix_id_;
-  std::string drag_law_;         // "" = learn from the peer
-  std::string porosity_source_;  // "" = learn from the peer
-  std::string coupling_scheme_;  // "" = learn from the peer (pcdd/coupling/coupling_scheme.hpp)
-  enum class CheckMode { warn, error, off };
-  CheckMode check_mode_ = CheckMode::warn;
-  double impact_velocity_ = 0.0;  // [m/s] (hertz); 0 = characteristicVelocity, else 1 m/s
-  long progress_every_ = 0;       // coupling steps between progress lines; 0 = off
-  double progress_wall_ = 10.0;   // wall seconds between progress lines; 0 = off
   bool relaxation_checked_ = false;
   double run_wall_start_ = 0.0;   // MPI_Wtime at the setup of the current run
   double last_progress_wall_ = 0.0;

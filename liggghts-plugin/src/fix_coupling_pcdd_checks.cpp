@@ -60,7 +60,7 @@ void FixCouplingPcdd::check_limit(const std::string& limit, const std::string& s
        " s (" + how + "); DEM step " + number_text(dt) + " s = " + symbol + "/" + number_text(steps) +
        " (advised <= " + symbol + "/" + number_text(advised_steps) + ", stop limit " + symbol + "/" +
        number_text(stop_steps) + ")");
-  if (steps < stop_steps && check_mode_ == CheckMode::error)
+  if (steps < stop_steps && opt_.check == CheckMode::error)
     fail("check error: the DEM step " + number_text(dt) +
                      " s exceeds the stop limit of the " + limit + ", " + symbol + "/" +
                      number_text(stop_steps) + " = " + number_text(time_scale / stop_steps) +
@@ -80,10 +80,10 @@ void FixCouplingPcdd::check_limit(const std::string& limit, const std::string& s
 }
 
 void FixCouplingPcdd::check_dem_step() {
-  if (check_mode_ == CheckMode::off) return;
+  if (opt_.check == CheckMode::off) return;
   bool found = false;
-  const double v_impact = impact_velocity_ > 0.0
-                              ? impact_velocity_
+  const double v_impact = opt_.impact_velocity > 0.0
+                              ? opt_.impact_velocity
                               : characteristic_velocity(lmp, 1.0, found);
   const TimeScale contact = contact_time_scale(lmp, v_impact);
   if (contact.available)
@@ -105,7 +105,7 @@ void FixCouplingPcdd::check_dem_step() {
 
 void FixCouplingPcdd::check_relaxation_time() {
   relaxation_checked_ = true;
-  if (check_mode_ == CheckMode::off) return;
+  if (opt_.check == CheckMode::off) return;
   // τ = m/β of every particle that has gas data; the shortest, and how many had β = 0.
   double tau = std::numeric_limits<double>::infinity();
   int no_drag = 0;
@@ -142,10 +142,10 @@ void FixCouplingPcdd::check_relaxation_time() {
 }
 
 void FixCouplingPcdd::maybe_print_progress() {
-  if (comm->me != 0 || (progress_every_ == 0 && progress_wall_ <= 0.0)) return;
+  if (comm->me != 0 || (opt_.progress_every == 0 && opt_.progress_wall <= 0.0)) return;
   const double now = MPI_Wtime();
-  const bool by_steps = progress_every_ > 0 && coupling_steps_ % progress_every_ == 0;
-  const bool by_wall = progress_wall_ > 0.0 && now - last_progress_wall_ >= progress_wall_;
+  const bool by_steps = opt_.progress_every > 0 && coupling_steps_ % opt_.progress_every == 0;
+  const bool by_wall = opt_.progress_wall > 0.0 && now - last_progress_wall_ >= opt_.progress_wall;
   if (!by_steps && !by_wall) return;
   last_progress_wall_ = now;
   const double wall = now - run_wall_start_;
