@@ -23,7 +23,7 @@
 
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/coupling/participant.hpp"
-#include "pcdd/coupling/socket_transport.hpp"
+#include "pcdd/coupling/transport_registry.hpp"
 #include "pcdd/errors.hpp"
 #include "uniform_gas.hpp"
 
@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
   long steps_done = 0;
   try {
     // With the run's token (pcdd/coupling/run_token.hpp), written before the endpoint file.
-    pcdd::coupling::SocketListener listener(o.endpoint, true);
+    const auto listening = pcdd::coupling::listen_endpoint(o.endpoint, true);
+    pcdd::coupling::Listener& listener = *listening;
     if (!o.endpoint_file.empty()) {
       // Written to a temporary name and renamed, so a reader never sees half a line.
       const std::string tmp = o.endpoint_file + ".tmp";

@@ -57,7 +57,6 @@
 #include "pcdd/coupling/coupling_settings.hpp"
 #include "pcdd/coupling/mpi_route.hpp"
 #include "pcdd/coupling/reply_check.hpp"
-#include "pcdd/coupling/socket_transport.hpp"
 #include "pcdd/number_text.hpp"
 #include "pcdd_liggghts/in_process.hpp"
 #include "socket_cfd.h"

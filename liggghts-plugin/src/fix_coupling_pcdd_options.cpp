@@ -3,8 +3,24 @@
 #include <vector>
 
 #include "keyword_parsing.hpp"
+#include "pcdd/coupling/coupling_error.hpp"
+#include "pcdd/coupling/transport_registry.hpp"
 
 namespace pcdd::liggghts {
+namespace {
+
+// Whether a transport of the registry takes this endpoint's scheme (the endpoint itself is
+// checked when it is used: host, port, path).
+bool known_transport(const std::string& endpoint) {
+  try {
+    coupling::transport_for(endpoint);
+    return true;
+  } catch (const coupling::CouplingError&) {
+    return false;
+  }
+}
+
+}  // namespace
 
 CouplingPcddOptions read_coupling_pcdd_options(LAMMPS_NS::Error* error, int narg, char** arg) {
   constexpr const char* kStyle = "fix coupling/pcdd";
@@ -22,8 +38,9 @@ CouplingPcddOptions read_coupling_pcdd_options(LAMMPS_NS::Error* error, int narg
       have_transport = true;
     } else if (key == "endpoint") {
       o.endpoint = kw.word("endpoint");
-      if (o.endpoint.rfind("tcp:", 0) != 0 && o.endpoint.rfind("unix:", 0) != 0)
-        kw.fail("keyword 'endpoint' expects tcp:HOST:PORT or unix:PATH, got '" + o.endpoint + "'");
+      if (!known_transport(o.endpoint))
+        kw.fail("keyword 'endpoint' expects " + coupling::endpoint_forms() + ", got '" +
+                o.endpoint + "'");
       socket_keywords.push_back(key);
     } else if (key == "connect_timeout") {
       o.socket.connect_timeout = kw.positive("connect_timeout");
@@ -79,7 +96,7 @@ CouplingPcddOptions read_coupling_pcdd_options(LAMMPS_NS::Error* error, int narg
     kw.fail("keyword 'transport' is missing (transport socket or transport inprocess)");
   if (o.transport == CouplingPcddOptions::Transport::socket) {
     if (o.endpoint.empty())
-      kw.fail("keyword 'endpoint' is missing (endpoint tcp:HOST:PORT or unix:PATH)");
+      kw.fail("keyword 'endpoint' is missing (endpoint " + coupling::endpoint_forms() + ")");
   } else if (!socket_keywords.empty()) {
     kw.fail("keyword '" + socket_keywords.front() +
             "' applies to transport socket only (with transport inprocess the CFD side is in "

@@ -15,7 +15,7 @@ struct CouplingPcddOptions {
   enum class Transport { socket, inprocess };
   enum class CheckMode { warn, error, off };
   Transport transport = Transport::socket;
-  std::string endpoint;              // transport socket: tcp:HOST:PORT or unix:PATH
+  std::string endpoint;              // transport socket: an endpoint of coupling::transport_kinds()
   coupling::SocketOptions socket;    // connect_timeout, read_timeout
   std::string porosity_fix_id;       // without the f_ prefix; "" = none
   std::string drag_law;              // "" = learn from the peer

@@ -9,6 +9,7 @@
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/coupling/mpi_idle_wait.hpp"
 #include "pcdd/coupling/participant.hpp"
+#include "pcdd/coupling/transport_registry.hpp"
 
 namespace pcdd::liggghts {
 namespace {
@@ -92,7 +93,7 @@ coupling::CouplingSettings SocketCfd::handshake(const coupling::CouplingSettings
     try {
       if (screen_) fprintf(screen_, "fix coupling/pcdd: connecting to %s\n", endpoint_.c_str());
       participant_ = std::make_unique<coupling::Participant>(
-          dem, coupling::SocketTransport::connect(endpoint_, options_));
+          dem, coupling::connect_endpoint(endpoint_, options_));
       agreed = coupling::encode_settings(participant_->handshake());
     } catch (const coupling::CouplingError& e) {
       ok = false;

@@ -9,7 +9,7 @@
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/number_text.hpp"
 #include "pcdd/coupling/participant.hpp"
-#include "pcdd/coupling/socket_transport.hpp"
+#include "pcdd/coupling/transport_registry.hpp"
 
 namespace pcdd {
 namespace foam {
@@ -29,7 +29,7 @@ SocketParticleSource::SocketParticleSource(SocketSourceSettings settings, Replic
   if (!replication_.master) return;
   // With the run's token (coupling/include/pcdd/coupling/run_token.hpp): only a DEM side
   // that knows it is accepted; its file is written before the endpoint file below.
-  listener_ = std::make_unique<coupling::SocketListener>(settings_.endpoint, true);
+  listener_ = coupling::listen_endpoint(settings_.endpoint, true);
   endpoint_ = listener_->endpoint();
   std::printf("pcddFoam: the run's token for %s is in %s (readable by this user only)\n",
               endpoint_.c_str(), listener_->run_token_file().c_str());

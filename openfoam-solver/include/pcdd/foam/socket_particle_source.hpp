@@ -28,14 +28,14 @@
 
 namespace pcdd::coupling {
 class Participant;
-class SocketListener;
+class Listener;
 }  // namespace pcdd::coupling
 
 namespace pcdd {
 namespace foam {
 
 struct SocketSourceSettings {
-  std::string endpoint;        // tcp:HOST:PORT (port 0 = any free one) or unix:PATH
+  std::string endpoint;        // an endpoint of coupling::transport_kinds(), e.g. tcp:HOST:PORT (port 0 = any free one) or unix:PATH
   std::string endpoint_file;   // written with the bound endpoint ("" = not written)
   double connect_timeout = 30.0;  // [s] wait for the DEM side to connect
   double read_timeout = 60.0;     // [s] wait for one message
@@ -87,7 +87,7 @@ class SocketParticleSource final : public ParticleSource {
   SocketSourceSettings settings_;
   Replication replication_;
   std::string endpoint_;
-  std::unique_ptr<coupling::SocketListener> listener_;
+  std::unique_ptr<coupling::Listener> listener_;
   std::unique_ptr<coupling::Participant> peer_;
   bool need_state_ = true;   // a new ParticleState is due (start, or after receive())
   bool finished_ = false;
