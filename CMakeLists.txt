@@ -52,6 +52,9 @@ if(PCDD_BUILD_LIGGGHTS_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/liggghts-pl
   endif()
   add_subdirectory(liggghts-plugin)
   pcdd_report("liggghts-plugin" "built" "(LIGGGHTS ${LIGGGHTS_VERSION})")
+  # The in-process DEM (LIGGGHTS inside the CFD program), loaded by it at run time.
+  add_subdirectory(in-process)
+  pcdd_report("in-process" "built" "(libpcdd_in_process: LIGGGHTS inside pcddFoam, particleSource type inProcess)")
 elseif(NOT LIGGGHTS_FOUND)
   pcdd_report("liggghts-plugin" "LEFT OUT" "(LIGGGHTS headers/library not found: apt-get install liggghts libliggghts-dev)")
 else()

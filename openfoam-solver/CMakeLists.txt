@@ -16,21 +16,20 @@ target_link_libraries(pcdd_foam_socket PUBLIC pcdd::foam_particles PRIVATE pcdd:
 
 # The in-process transport's CFD side (issue 5): the particle distribution over the solver's
 # ranks and the particle source the DEM's fix coupling/pcdd (transport inprocess) drives. Plain
-# C++ and MPI; it needs only the plugin's interface header (pcdd_liggghts/in_process.hpp), not
-# LIGGGHTS itself, so it builds and is tested everywhere.
-add_library(pcdd_foam_inprocess src/particle_distribution.cpp src/in_process_particle_source.cpp)
+# C++ and MPI; it implements coupling::CfdInProcess (pcdd/coupling/cfd_in_process.hpp) and needs
+# nothing of LIGGGHTS or its plugin, so it builds and is tested everywhere.
+add_library(pcdd_foam_inprocess src/particle_distribution.cpp src/in_process_particle_source.cpp
+  src/in_process_dem.cpp)
 add_library(pcdd::foam_inprocess ALIAS pcdd_foam_inprocess)
-target_include_directories(pcdd_foam_inprocess PUBLIC ${PROJECT_SOURCE_DIR}/liggghts-plugin/include)
 target_link_libraries(pcdd_foam_inprocess
-  PUBLIC pcdd::foam_particles pcdd::coupling MPI::MPI_CXX PRIVATE pcdd_warnings)
+  PUBLIC pcdd::foam_particles pcdd::coupling MPI::MPI_CXX PRIVATE ${CMAKE_DL_LIBS} pcdd_warnings)
 
-# Creating the LIGGGHTS instance inside pcddFoam (particleSource type inProcess): only where
-# LIGGGHTS and the pcdd plugin are built; elsewhere type inProcess is an input error.
-if(TARGET pcdd::liggghts)
-  add_library(pcdd_foam_liggghts STATIC src/liggghts_in_process.cpp)
-  target_include_directories(pcdd_foam_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(pcdd_foam_liggghts PUBLIC pcdd::liggghts pcdd::coupling LIGGGHTS::LIGGGHTS MPI::MPI_CXX
-    PRIVATE pcdd_warnings)
+# The in-process DEM itself (LIGGGHTS inside pcddFoam) is in-process/'s library, which
+# pcddFoam loads at run time (src/in_process_dem.cpp): the path of the one built here is the
+# default; without LIGGGHTS there is none and particleSource type inProcess is an input error.
+if(TARGET pcdd::in_process)
+  target_compile_definitions(pcdd_foam_inprocess PRIVATE
+    PCDD_IN_PROCESS_LIBRARY="$<TARGET_FILE:pcdd_in_process>")
   set(PCDD_FOAM_HAVE_LIGGGHTS ON)
   message(STATUS "pcdd: pcddFoam with particleSource type inProcess (LIGGGHTS in the solver)")
 else()
@@ -61,9 +60,8 @@ target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam
 target_link_libraries(pcddFoam PRIVATE
   pcdd::foam_coupling pcdd::foam_socket pcdd::foam_inprocess pcdd::coupling
   OpenFOAM::phaseIncompressibleTurbulence pcdd_warnings)
-if(PCDD_FOAM_HAVE_LIGGGHTS)
-  target_link_libraries(pcddFoam PRIVATE pcdd_foam_liggghts)
-  target_compile_definitions(pcddFoam PRIVATE PCDD_FOAM_HAVE_LIGGGHTS)
+if(TARGET pcdd::in_process)
+  add_dependencies(pcddFoam pcdd_in_process)  # built with it, loaded only by type inProcess
 endif()
 target_compile_options(pcddFoam PRIVATE -O2)
 set_target_properties(pcddFoam PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -8,7 +8,7 @@
 // steps, agreed at the handshake) it passes the state of the group's particles to the CFD side,
 // gets β, u and ∇p at each particle, applies drag analytically in every DEM step
 // (pcdd::analytic_drag_step, stable for any Δt/τ) plus −V_p ∇p, and returns each particle's
-// drag impulse over the coupling step. The CFD side is a CfdInProcess (pcdd_liggghts/in_process.hpp):
+// drag impulse over the coupling step. The CFD side is a coupling::CfdInProcess (pcdd/coupling/cfd_in_process.hpp):
 //   transport socket: SocketCfd (socket_cfd.h), rank 0 talks to a CFD program over a socket,
 //     particle data gathered to it and the replies scattered back;
 //   transport inprocess: the object the solver that created this LIGGGHTS instance attached
@@ -34,9 +34,13 @@
 #include "pcdd/drag_half_steps.hpp"
 #include "fix_coupling_pcdd_options.hpp"
 
+namespace pcdd::coupling {
+class CfdInProcess;
+}  // namespace pcdd::coupling
+
 namespace pcdd::liggghts {
 
-class CfdInProcess;
+using coupling::CfdInProcess;
 
 class FixCouplingPcdd : public LAMMPS_NS::Fix {
  public:

@@ -11,7 +11,7 @@ namespace {
 
 struct Registry {
   std::mutex mutex;
-  std::map<const LAMMPS_NS::LAMMPS*, CfdInProcess*> cfd;
+  std::map<const LAMMPS_NS::LAMMPS*, coupling::CfdInProcess*> cfd;
 };
 
 Registry& registry() {
@@ -21,14 +21,14 @@ Registry& registry() {
 
 }  // namespace
 
-void attach_in_process_cfd(LAMMPS_NS::LAMMPS* lmp, CfdInProcess* cfd) {
+void attach_in_process_cfd(LAMMPS_NS::LAMMPS* lmp, coupling::CfdInProcess* cfd) {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   if (cfd) r.cfd[lmp] = cfd;
   else r.cfd.erase(lmp);  // attaching nullptr detaches
 }
 
-CfdInProcess* in_process_cfd(LAMMPS_NS::LAMMPS* lmp) {
+coupling::CfdInProcess* in_process_cfd(LAMMPS_NS::LAMMPS* lmp) {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   const auto it = r.cfd.find(lmp);

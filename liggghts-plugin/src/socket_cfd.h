@@ -1,6 +1,6 @@
 #pragma once
 // The socket transport of fix coupling/pcdd seen through the in-process interface
-// (pcdd_liggghts/in_process.hpp), so that the fix has one exchange path for both transports.
+// (pcdd/coupling/cfd_in_process.hpp), so that the fix has one exchange path for both transports.
 // Rank 0 is the pcdd::coupling::Participant that talks to the CFD program: each call gathers the
 // ranks' particles to rank 0 (MPI_Gatherv, rank order), exchanges with the peer, and scatters the
 // reply back (matched by particle ID, so every rank gets the data of ITS particles in ITS order).
@@ -24,7 +24,7 @@ class Participant;
 
 namespace pcdd::liggghts {
 
-class SocketCfd final : public CfdInProcess {
+class SocketCfd final : public coupling::CfdInProcess {
  public:
   // screen: rank 0's LIGGGHTS screen for the "connecting to" line (may be null).
   SocketCfd(MPI_Comm world, std::string endpoint, coupling::SocketOptions options, FILE* screen);

@@ -5,18 +5,27 @@
 // (runInProcess.H). Each particle goes to the ranks whose cells it overlaps.
 // Owned by particleSource (the loop's view); this is the in-process interface of it.
 pcdd::foam::InProcessParticleSource* inProcess = nullptr;
-pcdd::foam::DemRunSettings demRun;
+pcdd::coupling::DemRunSettings demRun;
+// The in-process DEM library (in-process/), loaded here so that a missing one is an input error
+// before anything runs.
+std::unique_ptr<pcdd::foam::InProcessDem> inProcessDem;
 bool ownMpi = false;   // MPI_Init called here (a serial run: OpenFOAM did not)
 if (inProcessSource)
 {
     const dictionary& srcDict = pcddProperties.subDict("particleSource");
-#ifndef PCDD_FOAM_HAVE_LIGGGHTS
-    FatalIOErrorInFunction(srcDict)
-        << "entry 'type' in " << srcDict.name() << " is 'inProcess', but this pcddFoam"
-        << " was built without LIGGGHTS (libliggghts-dev and the pcdd LIGGGHTS plugin):"
-        << " use type socket with pcdd-liggghts, or rebuild with LIGGGHTS"
-        << exit(FatalIOError);
-#endif
+    try
+    {
+        inProcessDem.reset
+        (
+            new pcdd::foam::InProcessDem(pcdd::foam::in_process_dem_library())
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(srcDict)
+            << "entry 'type' in " << srcDict.name() << " is 'inProcess': " << e.what()
+            << exit(FatalIOError);
+    }
     if (runTime.controlDict().lookupOrDefault<Switch>("adjustTimeStep", false))
     {
         FatalIOErrorInFunction(runTime.controlDict())

@@ -35,7 +35,7 @@ Description
 #include "pcdd/foam/file_particle_source.hpp"
 #include "pcdd/foam/socket_particle_source.hpp"
 #include "pcdd/foam/in_process_particle_source.hpp"
-#include "pcdd/foam/liggghts_in_process.hpp"
+#include "pcdd/foam/in_process_dem.hpp"
 #include "pcdd/foam/fp_traps.hpp"
 #include "pcdd/foam/resumed_record.hpp"
 #include "pcdd/errors.hpp"

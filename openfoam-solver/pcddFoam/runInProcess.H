@@ -36,11 +36,10 @@
             finishStep();
         }
     });
-#ifdef PCDD_FOAM_HAVE_LIGGGHTS
     try
     {
         pcdd::foam::FpTraps off(0);
-        pcdd::foam::run_liggghts_in_process(MPI_COMM_WORLD, demRun, *inProcess);
+        inProcessDem->run(MPI_COMM_WORLD, demRun, *inProcess);
     }
     catch (const std::exception& e)
     {
@@ -48,7 +47,6 @@
             << "the in-process DEM (" << demRun.input.c_str() << "): " << e.what()
             << exit(FatalError);
     }
-#endif
     const label done = label(inProcess->coupling_steps());
     if (inProcess->aborted())
     {

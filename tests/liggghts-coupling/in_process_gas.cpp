@@ -87,7 +87,7 @@ Options parse(int argc, char** argv) {
 }
 
 // The CFD side of one rank: a uniform gas.
-class UniformGasInProcess final : public pcdd::liggghts::CfdInProcess {
+class UniformGasInProcess final : public pcdd::coupling::CfdInProcess {
  public:
   UniformGasInProcess(const Options& o, int rank)
       : gas_(o.gas), throw_at_(o.throw_at), throw_rank_(o.throw_rank), rank_(rank) {}

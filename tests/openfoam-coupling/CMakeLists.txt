@@ -31,6 +31,13 @@ target_link_libraries(openfoam_coupling_test_socket_particle_source PRIVATE
 gtest_discover_tests(openfoam_coupling_test_socket_particle_source TEST_PREFIX "openfoam_coupling."
   DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam-coupling TIMEOUT 60)
 
+# pcddFoam's loader of the in-process DEM library (in-process/): loads, refuses what is not one.
+add_executable(openfoam_coupling_test_in_process_dem test_in_process_dem.cpp)
+target_link_libraries(openfoam_coupling_test_in_process_dem PRIVATE
+  pcdd::foam_inprocess pcdd::coupling GTest::gtest_main pcdd_warnings)
+gtest_discover_tests(openfoam_coupling_test_in_process_dem TEST_PREFIX "openfoam_coupling."
+  DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam-coupling TIMEOUT 60)
+
 # The in-process transport's CFD side (particle distribution, in-process source) against a
 # scripted DEM and gas, no OpenFOAM: one process (the identity, bitwise) and two.
 add_executable(openfoam_coupling_test_in_process test_in_process_particle_source.cpp)

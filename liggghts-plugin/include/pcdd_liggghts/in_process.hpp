@@ -37,10 +37,7 @@
 //              (with a warning) just before finalize();
 //   finalize   in the fix's destructor (the instance deleted, `clear` or `unfix`), if the
 //              handshake succeeded.
-#include <string>
-
-#include "pcdd/coupling/coupling_settings.hpp"
-#include "pcdd/coupling/exchange_data.hpp"
+#include "pcdd/coupling/cfd_in_process.hpp"
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -48,32 +45,10 @@ class LAMMPS;
 
 namespace pcdd::liggghts {
 
-class CfdInProcess {
- public:
-  virtual ~CfdInProcess() = default;
-  // Handshake: the DEM's settings (role "dem") in, the agreed settings out (the rules of
-  // pcdd::coupling::agree_settings). Called once, before the first advance(). The fix checks the
-  // result against its own settings by the same rules (the role field is ignored). The DEM's
-  // start_time is step number x Δt_DEM; a CFD side that sets its own gets the start-time check.
-  virtual coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) = 0;
-  // One coupling step: this rank's particles at the start of the step (ids, x, v, d, ε_i).
-  // The gas advances by Δt_CFD; `out` gets β, u and ∇p (and the ids) for the SAME particles in
-  // the SAME order, every field overwritten. The caller keeps `out` from step to step, so that
-  // its storage is reused (a coupling step allocates nothing once the sizes have been seen);
-  // after a throw its contents are unspecified.
-  virtual void advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) = 0;
-  // After the step's n DEM steps: the drag impulse each of this rank's particles received,
-  // including particles deleted during the step (ids in any order).
-  virtual void exchanged(const coupling::ExchangedMomentum& local) = 0;
-  // Orderly end of the DEM side (the fix is destroyed after its last coupling step).
-  virtual void finalize() = 0;
-  // The DEM side stops because of an error; the CFD side must not wait for more steps.
-  virtual void abort(const std::string& why) noexcept = 0;
-};
-
 // The CFD object of an instance (nullptr = none attached). The solver keeps ownership; it must
-// outlive the instance's fix coupling/pcdd (delete the LAMMPS instance first).
-void attach_in_process_cfd(LAMMPS_NS::LAMMPS* lmp, CfdInProcess* cfd);
-CfdInProcess* in_process_cfd(LAMMPS_NS::LAMMPS* lmp);
+// outlive the instance's fix coupling/pcdd (delete the LAMMPS instance first). The interface
+// itself is coupling::CfdInProcess (coupling/include/pcdd/coupling/cfd_in_process.hpp).
+void attach_in_process_cfd(LAMMPS_NS::LAMMPS* lmp, coupling::CfdInProcess* cfd);
+coupling::CfdInProcess* in_process_cfd(LAMMPS_NS::LAMMPS* lmp);
 
 }  // namespace pcdd::liggghts

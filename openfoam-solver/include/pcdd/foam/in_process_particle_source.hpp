@@ -1,6 +1,6 @@
 #pragma once
 // Particles from a LIGGGHTS instance the gas solver created on its own ranks (issue 5,
-// in-process transport): the CFD side of pcdd::liggghts::CfdInProcess, and a ParticleSource
+// in-process transport): the CFD side of pcdd::coupling::CfdInProcess, and a ParticleSource
 // for the solver's particle <-> mesh code.
 //
 // Control is inverted: the DEM's fix coupling/pcdd (transport inprocess) calls
@@ -23,7 +23,7 @@
 
 #include "pcdd/foam/particle_distribution.hpp"
 #include "pcdd/foam/particle_source.hpp"
-#include "pcdd_liggghts/in_process.hpp"
+#include "pcdd/coupling/cfd_in_process.hpp"
 
 namespace pcdd {
 namespace foam {
@@ -47,7 +47,7 @@ struct InProcessSteps {
   std::function<void()> finish_step;     // the rest of the gas step, after the impulses
 };
 
-class InProcessParticleSource final : public ParticleSource, public liggghts::CfdInProcess {
+class InProcessParticleSource final : public ParticleSource, public coupling::CfdInProcess {
  public:
   // comm: the solver's ranks (= the DEM instance's); local_cells: this rank's cells' box;
   // dims 2 (quasi-2D slab: x-y) or 3.
@@ -62,7 +62,7 @@ class InProcessParticleSource final : public ParticleSource, public liggghts::Cf
   void receive(const GasAtParticles& gas) override;
   const std::vector<Vec3>* impulse_received() const override { return &impulse_; }
 
-  // liggghts::CfdInProcess (called by the DEM)
+  // coupling::CfdInProcess (called by the DEM)
   coupling::CouplingSettings handshake(const coupling::CouplingSettings& dem) override;
   void advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) override;
   void exchanged(const coupling::ExchangedMomentum& local) override;
