@@ -55,8 +55,14 @@ target_link_libraries(pcdd_foam_coupling
   PRIVATE pcdd_warnings)
 target_compile_options(pcdd_foam_coupling PRIVATE -O2)
 
-add_executable(pcddFoam pcddFoam/pcddFoam.C)
-target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam)
+# The particle sources, selected by name (src/particleSources/particleSourceModel.H): compiled
+# into pcddFoam itself, so that every type's registration in the run-time selection table is
+# linked (a static library would drop the objects nothing references).
+file(GLOB PCDD_FOAM_PARTICLE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/particleSources/*.C)
+add_executable(pcddFoam pcddFoam/pcddFoam.C ${PCDD_FOAM_PARTICLE_SOURCES})
+target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/particleSources)
 target_link_libraries(pcddFoam PRIVATE
   pcdd::foam_coupling pcdd::foam_socket pcdd::foam_inprocess pcdd::coupling
   OpenFOAM::phaseIncompressibleTurbulence pcdd_warnings)

@@ -53,133 +53,43 @@ bool seriesResistance = true;
 // The log's interval: read with the other entries, before anything is written.
 #include "createLogControl.H"
 
-std::unique_ptr<pcdd::foam::ParticleSource> particleSource;
-bool socketSource = false;
-bool inProcessSource = false;
-{
-    if (!pcddProperties.found("particleSource"))
-    {
-        FatalIOErrorInFunction(pcddProperties)
-            << "sub-dictionary 'particleSource' missing in "
-            << pcddProperties.name() << " (type file | none | socket | inProcess)"
-            << exit(FatalIOError);
-    }
-    const dictionary& srcDict = pcddProperties.subDict("particleSource");
-    const word type = srcDict.get<word>("type");
-    // Every entry is one the selected type reads: a misspelt optional one (writeEndpiont,
-    // connectTimout, demLogg) would otherwise be ignored in silence and its default used.
-    // Types socket and inProcess: checked below, after the coupling scheme (whose error,
-    // about the type itself, comes first).
-    if (type == "file")
-    {
-        pcddFoam::checkKnownEntries(srcDict, wordList({"type", "file"}));
-    }
-    else if (type == "none")
-    {
-        pcddFoam::checkKnownEntries(srcDict, wordList({"type"}));
-    }
-    if (type == "file")
-    {
-        fileName file = srcDict.get<fileName>("file");
-        file.expand();
-        if (!file.isAbsolute())
-        {
-            // Relative to the case (the undecomposed one in parallel).
-            file = runTime.globalPath()/file;
-        }
-        try
-        {
-            particleSource.reset(new pcdd::foam::FileParticleSource(file));
-        }
-        catch (const pcdd::InvalidArgument& e)
-        {
-            FatalIOErrorInFunction(srcDict)
-                << "entry 'file' in " << srcDict.name() << ": " << e.what()
-                << exit(FatalIOError);
-        }
-    }
-    else if (type == "socket")
-    {
-        // Created below, once the drag model (which the DEM side learns) is read.
-        socketSource = true;
-    }
-    else if (type == "inProcess")
-    {
-        // Created below, once the drag model is read; the DEM runs in this process.
-        inProcessSource = true;
-    }
-    else if (type != "none")
-    {
-        FatalIOErrorInFunction(srcDict)
-            << "entry 'type' in " << srcDict.name() << " is '" << type
-            << "'; valid: file none socket inProcess" << exit(FatalIOError);
-    }
-}
-
 // How the gas and the coupled DEM share a coupling interval (pcdd/coupling/coupling_scheme.hpp):
 //   sequential (default): the gas solves step k, then the DEM integrates interval k on it;
 //   concurrent: the gas sends its fields of t_k at the particles of t_k first, then solves
 //   step k while the DEM integrates interval k on them (one interval behind the gas).
-// The DEM side learns it at the handshake. Only a DEM in another program (type socket) can
-// run at the same time as the gas: the in-process DEM runs in the solver's own thread.
-bool concurrentScheme = false;
+// The DEM side learns it at the handshake; the particle source refuses a scheme it cannot run
+// (only a DEM in another program, type socket, can run at the same time as the gas).
+const word couplingScheme =
+    pcddProperties.lookupOrDefault<word>("couplingScheme", "sequential");
+if (couplingScheme != "sequential" && couplingScheme != "concurrent")
 {
-    const word scheme =
-        pcddProperties.lookupOrDefault<word>("couplingScheme", "sequential");
-    if (scheme == "concurrent")
-    {
-        concurrentScheme = true;
-    }
-    else if (scheme != "sequential")
-    {
-        FatalIOErrorInFunction(pcddProperties)
-            << "entry 'couplingScheme' in " << pcddProperties.name() << " is '" << scheme
-            << "'; valid: sequential concurrent" << exit(FatalIOError);
-    }
-    if (concurrentScheme && !socketSource)
-    {
-        FatalIOErrorInFunction(pcddProperties)
-            << "entry 'couplingScheme' in " << pcddProperties.name() << " is 'concurrent',"
-            << " which needs particleSource type socket (the DEM as another program, running"
-            << " while the gas solves); "
-            << (inProcessSource
-                ? "with type inProcess the DEM runs in the gas solver's own thread and cannot"
-                  " overlap with it: use couplingScheme sequential"
-                : "a particle source that is not a coupled DEM has no coupling scheme")
-            << exit(FatalIOError);
-    }
-    Info<< "pcddFoam: coupling scheme " << scheme << endl;
+    FatalIOErrorInFunction(pcddProperties)
+        << "entry 'couplingScheme' in " << pcddProperties.name() << " is '" << couplingScheme
+        << "'; valid: sequential concurrent" << exit(FatalIOError);
 }
-// The entries of a coupled DEM source (createSocketSource.H, createInProcessSource.H read them).
-if (socketSource)
-{
-    pcddFoam::checkKnownEntries
-    (
-        pcddProperties.subDict("particleSource"),
-        wordList({"type", "endpoint", "writeEndpoint", "connectTimeout", "readTimeout"})
-    );
-}
-if (inProcessSource)
-{
-    pcddFoam::checkKnownEntries
-    (
-        pcddProperties.subDict("particleSource"),
-        wordList({"type", "demInput", "demLog", "demScreen", "demVariables"})
-    );
-}
+const bool concurrentScheme = couplingScheme == "concurrent";
 
 pcddFoam::particleMeshCoupling coupling(mesh, pcddProperties);
 pcddFoam::dragModel drag(pcddProperties);
 
-if (socketSource || inProcessSource)
+// The particles: the type particleSource names (particleSources/particleSourceModel.H), its
+// entries read and checked; started after the start-up checks of a coupled run.
+autoPtr<pcddFoam::particleSourceModel> particleSources = pcddFoam::particleSourceModel::New
+(
+    mesh, pcddProperties,
+    {drag.name(), drag.kernelPorosity(), couplingScheme, coupling.quasi2D() ? 2 : 3}
+);
+Info<< "pcddFoam: coupling scheme " << couplingScheme << endl;
+if (particleSources->coupledDem())
 {
     #include "courantCheck.H"
 }
-if (socketSource)
+particleSources->start();
+pcdd::foam::ParticleSource* const particleSource = particleSources->source();
+if (const auto* distributed = particleSources->distribution())
 {
-    #include "createSocketSource.H"
+    coupling.setDistributed(distributed);
 }
-#include "createInProcessSource.H"
 
 // Kernel porosity computed on the gas side (only for sources without one).
 std::unique_ptr<pcddFoam::kernelPorosity> kernelEstimator;
@@ -253,7 +163,7 @@ const auto initialParticles = [&]()
     alphaf = fvc::interpolate(alpha);
     alphaPhi = alphaf*phi;
 };
-if (particleSource && !inProcessSource)
+if (particleSource && !particleSources->drivesTimeLoop())
 {
     initialParticles();
 }

@@ -32,10 +32,7 @@ Description
 #include "pcddDragModel.H"
 #include "knownEntries.H"
 #include "particleSourceCalls.H"
-#include "pcdd/foam/file_particle_source.hpp"
-#include "pcdd/foam/socket_particle_source.hpp"
-#include "pcdd/foam/in_process_particle_source.hpp"
-#include "pcdd/foam/in_process_dem.hpp"
+#include "particleSourceModel.H"
 #include "pcdd/foam/fp_traps.hpp"
 #include "pcdd/foam/resumed_record.hpp"
 #include "pcdd/errors.hpp"
@@ -49,7 +46,7 @@ int main(int argc, char *argv[])
     // kernel and faulting in again (keep_heap.hpp): no change to any number.
     pcdd::foam::keep_heap();
 
-    // Before MPI_Init (argList with -parallel, or createInProcessSource.H): ranks that wait
+    // Before MPI_Init (argList with -parallel, or the in-process DEM source): ranks that wait
     // for the coupled DEM (or for the master, which talks to it) yield their core.
     pcdd::coupling::default_mpi_yield_when_idle();
 
@@ -127,9 +124,23 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    if (inProcess)
+    if (particleSources->drivesTimeLoop())
     {
-        #include "runInProcess.H"
+        // The in-process DEM: its fix coupling/pcdd calls the two parts of each gas step.
+        particleSources->run
+        ({
+            [&]() { return runTime.run(); },
+            [&]()
+            {
+                OStringStream os;
+                os  << "endTime " << runTime.endTime().value() << " s, deltaT "
+                    << runTime.deltaTValue() << " s";
+                return std::string(os.str());
+            },
+            initialParticles,
+            gasStep,
+            finishStep
+        });
     }
     else
     {
@@ -138,21 +149,13 @@ int main(int argc, char *argv[])
             gasStep();
             finishStep();
         }
-
-        if (particleSource)
-        {
-            pcddFoam::sourceFinish(*particleSource);
-        }
     }
+    particleSources->finish();
 
     Info<< "End\n" << endl;
 
-    if (ownMpi)
-    {
-        // The particle source holds MPI communicators: free them first.
-        particleSource.reset();
-        MPI_Finalize();
-    }
+    // Before the other objects go: the in-process DEM finalises the MPI it initialised.
+    particleSources.clear();
 
     return 0;
 }

@@ -544,7 +544,7 @@ BAD = {
     "negativeSlabThickness": ("pcddProperties", "slabThickness 1e-3;", "slabThickness -1;",
                               ["slabThickness"]),
     "badParticleSourceType": ("pcddProperties", "particleSource { type none; }",
-                              "particleSource { type lammps; }", ["type", "lammps", "file none"]),
+                              "particleSource { type lammps; }", ["type", "lammps", "valid: file | inProcess | none | socket"]),
     "missingParticleFile": ("pcddProperties", "particleSource { type none; }",
                             'particleSource { type file; file "constant/nothere.dat"; }',
                             ["nothere.dat", "cannot open"]),
