@@ -288,8 +288,10 @@ def main():
     work = os.path.abspath(a.workdir)
     os.makedirs(work, exist_ok=True)
     data = os.path.join(work, "riser.data")
+    # As tutorials/microRiser/Allrun writes it (seed 1, the walls' atom type 2 declared): the
+    # same file, so that the check below holds; DPMFoam takes only the positions.
     subprocess.run([sys.executable, MAKE, "randomslab", data, str(N_PARTICLES), repr(WIDTH), repr(HEIGHT),
-                    repr(D), "1"], check=True, stdout=subprocess.DEVNULL)
+                    repr(D), "1", "2"], check=True, stdout=subprocess.DEVNULL)
     fill = read_fill(data)
     uptime0 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
     started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
