@@ -5,8 +5,7 @@
 // fields: a 1600-cell tensor field is 115 kB) and per-particle lists of ~200 kB. With glibc's
 // defaults a free block above the mmap threshold is unmapped at once, and a free top of the
 // heap above 128 kB is given back with brk; the next step maps it again and the kernel
-// zero-fills every page on first touch. perf of the coupled riser at Δt_CFD = 2e-6 s
-// (bench/openfoam, session 8): brk/munmap/page faults ≈ 5 % of pcddFoam's CPU. Allocations
+// zero-fills every page on first touch (what that costs: bench/openfoam/README.md). Allocations
 // and their contents are unchanged: no number computed differs.
 #pragma once
 
