@@ -1,5 +1,8 @@
 # The OpenFOAM gas solver (issue 4): pcddFoam, compiled against the distribution's OpenFOAM
-# v1912 (headers from its source package, see cmake/FindOpenFOAM.cmake).
+# v1912 (headers from its source package, see cmake/FindOpenFOAM.cmake). The particle sources
+# that need no OpenFOAM (file, socket, in-process, the particle distribution, the in-process
+# DEM's loader) are plain C++ libraries: built everywhere; the rest only with OpenFOAM
+# (PCDD_WITH_OPENFOAM, set by the top-level CMakeLists.txt).
 
 # Particle sources that need no OpenFOAM headers (the coupling layer implements the same
 # interface, include/pcdd/foam/particle_source.hpp).
@@ -37,6 +40,10 @@ else()
   message(STATUS "pcdd: pcddFoam WITHOUT particleSource type inProcess (no LIGGGHTS plugin)")
 endif()
 set(PCDD_FOAM_HAVE_LIGGGHTS ${PCDD_FOAM_HAVE_LIGGGHTS} PARENT_SCOPE)
+
+if(NOT PCDD_WITH_OPENFOAM)
+  return()
+endif()
 
 # OpenFOAM-side particle <-> mesh operations, drag selection, kernel porosity and the
 # seriesResistance face interpolation; used by pcddFoam, the benchmarks and (later) the

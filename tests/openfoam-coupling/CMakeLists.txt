@@ -23,35 +23,6 @@ endforeach()
 set_tests_properties(openfoam_coupling.settling-mpi openfoam_coupling.settling-mpi-concurrent PROPERTIES PROCESSORS 2 ENVIRONMENT
   "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH};OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
-# Unit test of the socket particle source against a scripted DEM participant (no OpenFOAM).
-find_package(Threads REQUIRED)
-add_executable(openfoam_coupling_test_socket_particle_source test_socket_particle_source.cpp)
-target_link_libraries(openfoam_coupling_test_socket_particle_source PRIVATE
-  pcdd::foam_socket pcdd::coupling GTest::gtest_main Threads::Threads pcdd_warnings)
-gtest_discover_tests(openfoam_coupling_test_socket_particle_source TEST_PREFIX "openfoam_coupling."
-  DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam-coupling TIMEOUT 60)
-
-# pcddFoam's loader of the in-process DEM library (in-process/): loads, refuses what is not one.
-add_executable(openfoam_coupling_test_in_process_dem test_in_process_dem.cpp)
-target_link_libraries(openfoam_coupling_test_in_process_dem PRIVATE
-  pcdd::foam_inprocess pcdd::coupling GTest::gtest_main pcdd_warnings)
-gtest_discover_tests(openfoam_coupling_test_in_process_dem TEST_PREFIX "openfoam_coupling."
-  DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam-coupling TIMEOUT 60)
-
-# The in-process transport's CFD side (particle distribution, in-process source) against a
-# scripted DEM and gas, no OpenFOAM: one process (the identity, bitwise) and two.
-add_executable(openfoam_coupling_test_in_process test_in_process_particle_source.cpp)
-target_link_libraries(openfoam_coupling_test_in_process PRIVATE
-  pcdd::foam_inprocess pcdd::coupling GTest::gtest pcdd_warnings)
-foreach(np 1 2)
-  add_test(NAME openfoam_coupling.in_process_source_np${np}
-    COMMAND mpirun --allow-run-as-root --oversubscribe -np ${np}
-            $<TARGET_FILE:openfoam_coupling_test_in_process>)
-  set_tests_properties(openfoam_coupling.in_process_source_np${np} PROPERTIES
-    LABELS openfoam-coupling TIMEOUT 60 PROCESSORS ${np}
-    ENVIRONMENT "OMPI_MCA_btl_vader_single_copy_mechanism=none")
-endforeach()
-
 # pcddFoam with LIGGGHTS inside it (particleSource type inProcess) on a short riser (from
 # tutorials/microRiser): bitwise equal to the socket transport in serial; under mpirun -np 2
 # particle count and momentum conserved and time averages within the run-to-run noise of np 1;
