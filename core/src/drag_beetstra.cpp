@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pcdd/drag/Beetstra.hpp"
+#include "pcdd/drag_law_registration.hpp"
 
 namespace pcdd::drag {
 
@@ -26,3 +27,5 @@ double Beetstra::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(Beetstra)

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pcdd/drag/DiFelice.hpp"
+#include "pcdd/drag_law_registration.hpp"
 
 namespace pcdd::drag {
 
@@ -25,3 +26,5 @@ double DiFelice::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(DiFelice)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "pcdd/drag/KochHill.hpp"
+#include "pcdd/drag_law_registration.hpp"
 
 namespace pcdd::drag {
 
@@ -51,3 +52,5 @@ double KochHill::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(KochHill)

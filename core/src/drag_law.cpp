@@ -1,60 +1,104 @@
-// Runtime selection of drag laws by name, and the helpers shared by all laws.
-// Adding a law: write drag/<Model>.hpp + drag_<model>.cpp and add ONE line to kLaws below.
-// (An explicit table rather than static self-registration objects: pcdd_core is a static
-// library, and the linker drops object files nobody references, registrars included.)
+// The registry of drag laws (make_drag_law, drag_law_names) and the helpers shared by all laws.
+// Adding a law: write drag/<Law>.hpp and drag_<law>.cpp, the latter ending with
+// PCDD_REGISTER_DRAG_LAW(<Law>). There is no list to edit here: core/CMakeLists.txt collects
+// the registration lines into drag_law_list.inc (see drag_law_registration.hpp for why a
+// generated list and not self-registering static objects).
 #include "pcdd/drag_law.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <utility>
 
-#include "pcdd/drag/Beetstra.hpp"
-#include "pcdd/drag/DiFelice.hpp"
-#include "pcdd/drag/Ergun.hpp"
-#include "pcdd/drag/Gidaspow.hpp"
-#include "pcdd/drag/KochHill.hpp"
-#include "pcdd/drag/PCDD.hpp"
-#include "pcdd/drag/SchillerNaumann.hpp"
-#include "pcdd/drag/WenYu.hpp"
-#include "pcdd/errors.hpp"
 #include "pcdd/constants.hpp"
+#include "pcdd/drag_law_registration.hpp"
+#include "pcdd/errors.hpp"
+
+// One declaration per registered law ...
+#define PCDD_DRAG_LAW(Law) const DragLawEntry& registered_##Law();
+namespace pcdd::drag {
+#include "drag_law_list.inc"
+}  // namespace pcdd::drag
+#undef PCDD_DRAG_LAW
 
 namespace pcdd {
 namespace {
 
-struct Entry {
-  const char* name;
-  std::unique_ptr<DragLaw> (*make)();
+// ... and the table of them, in the list's (alphabetical) order.
+#define PCDD_DRAG_LAW(Law) &drag::registered_##Law,
+const drag::DragLawEntry& (*const kLaws[])() = {
+#include "drag_law_list.inc"
 };
+#undef PCDD_DRAG_LAW
 
-template <class Law>
-std::unique_ptr<DragLaw> make_law() {
-  return std::make_unique<Law>();
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
 }
 
-const Entry kLaws[] = {
-    {"PCDD", &make_law<drag::PCDD>},
-    {"SchillerNaumann", &make_law<drag::SchillerNaumann>},
-    {"WenYu", &make_law<drag::WenYu>},
-    {"Ergun", &make_law<drag::Ergun>},
-    {"Gidaspow", &make_law<drag::Gidaspow>},
-    {"DiFelice", &make_law<drag::DiFelice>},
-    {"KochHill", &make_law<drag::KochHill>},
-    {"Beetstra", &make_law<drag::Beetstra>},
-};
+const drag::DragLawEntry& entry(const std::string& name) {
+  for (auto law : kLaws)
+    if (name == law().name) return law();
+  std::string known;
+  for (auto law : kLaws) known += (known.empty() ? "" : ", ") + std::string(law().name);
+  throw InvalidArgument("drag law", "unknown name '" + name + "'; known: " + known);
+}
 
 }  // namespace
 
 std::vector<std::string> drag_law_names() {
   std::vector<std::string> names;
-  for (const Entry& e : kLaws) names.emplace_back(e.name);
+  for (auto law : kLaws) names.emplace_back(law().name);
   return names;
 }
 
-std::unique_ptr<DragLaw> make_drag_law(const std::string& name) {
-  for (const Entry& e : kLaws)
-    if (name == e.name) return e.make();
-  std::string known;
-  for (const Entry& e : kLaws) known += (known.empty() ? "" : ", ") + std::string(e.name);
-  throw InvalidArgument("drag law", "unknown name '" + name + "'; known: " + known);
+std::unique_ptr<DragLaw> make_drag_law(const std::string& name,
+                                       const DragCoefficients& coefficients) {
+  return entry(name).make(coefficients);
+}
+
+const std::vector<DragCoefficient>& drag_law_coefficients(const std::string& name) {
+  return entry(name).declared();
+}
+
+const std::vector<DragCoefficient>& DragLaw::declared_coefficients() {
+  static const std::vector<DragCoefficient> none;
+  return none;
+}
+
+DragLaw::DragLaw(std::string name, const std::vector<DragCoefficient>& declared,
+                 const DragCoefficients& given)
+    : name_(std::move(name)), coefficients_(resolve_drag_coefficients(name_, declared, given)) {}
+
+DragCoefficients resolve_drag_coefficients(const std::string& law,
+                                           const std::vector<DragCoefficient>& declared,
+                                           const DragCoefficients& given) {
+  for (const auto& [key, value] : given) {
+    const auto c = std::find_if(declared.begin(), declared.end(),
+                                [&](const DragCoefficient& d) { return d.name == key; });
+    if (c == declared.end()) {
+      std::string known;
+      for (const DragCoefficient& d : declared) known += (known.empty() ? "" : ", ") + d.name;
+      throw InvalidArgument("drag law " + law + " coefficient '" + key + "'",
+                            known.empty() ? "unknown; the law has no coefficients"
+                                          : "unknown; known: " + known);
+    }
+    if (!(std::isfinite(value) && value > c->lower && value <= c->upper)) {
+      const std::string range = std::isfinite(c->upper)
+                                    ? "(" + show(c->lower) + ", " + show(c->upper) + "]"
+                                    : "> " + show(c->lower) + " and finite";
+      throw InvalidArgument("drag law " + law + " coefficient '" + key + "'",
+                            "must be " + range + ", got " + show(value));
+    }
+  }
+  DragCoefficients values;
+  for (const DragCoefficient& d : declared) {
+    const auto g = given.find(d.name);
+    values[d.name] = g == given.end() ? d.published : g->second;
+  }
+  return values;
 }
 
 void validate(const DragInput& in) {

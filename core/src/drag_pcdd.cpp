@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pcdd/drag/PCDD.hpp"
+#include "pcdd/drag_law_registration.hpp"
 
 namespace pcdd::drag {
 
@@ -17,3 +18,5 @@ double PCDD::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(PCDD)

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pcdd/drag/SchillerNaumann.hpp"
+#include "pcdd/drag_law_registration.hpp"
 #include "pcdd/constants.hpp"
 
 namespace pcdd::drag {
@@ -19,3 +20,5 @@ double SchillerNaumann::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(SchillerNaumann)

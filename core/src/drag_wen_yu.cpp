@@ -3,6 +3,7 @@
 
 #include "pcdd/drag/SchillerNaumann.hpp"
 #include "pcdd/drag/WenYu.hpp"
+#include "pcdd/drag_law_registration.hpp"
 
 namespace pcdd::drag {
 
@@ -16,3 +17,5 @@ double WenYu::beta(const DragInput& in) const {
 }
 
 }  // namespace pcdd::drag
+
+PCDD_REGISTER_DRAG_LAW(WenYu)

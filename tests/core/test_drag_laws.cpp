@@ -15,10 +15,14 @@
 // with ρ = 1.28 kg/m³, μ = 1.7e-5 Pa s, V_p = π d³/6, Re = ρ w d/μ; the points cover
 // Re ≈ 0.4, 4, 12 and 1506 and each law's branches (KochHill: φ <= 0.01 both sides of
 // Re_1, φ > 0.01 both sides of Re_2, φ >= 0.4).
+// The laws are those of the registry (pcdd::drag_law_names); every one must have rows in
+// kHandValues and kStokesLimits below, or EveryLawHasReferenceValues fails naming it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <set>
 #include <string>
 
 #include "pcdd/drag/DiFelice.hpp"
@@ -81,21 +85,33 @@ TEST(DragLaws, MatchHandWorkedPublishedValues) {
   }
 }
 
-TEST(DragLaws, NamesAreTheDocumentedOnesAndSelectThemselves) {
-  const std::vector<std::string> expected = {"PCDD", "SchillerNaumann", "WenYu", "Ergun",
-                                             "Gidaspow", "DiFelice", "KochHill", "Beetstra"};
-  EXPECT_EQ(pcdd::drag_law_names(), expected);
-  for (const std::string& n : expected) EXPECT_EQ(pcdd::make_drag_law(n)->name(), n);
+// The registry is the one list: sorted, no name twice, each name selecting the law of that
+// name, and every header in core/include/pcdd/drag/ (one per law) registered — a law whose .cpp
+// lacks its PCDD_REGISTER_DRAG_LAW line fails here.
+TEST(DragLaws, RegistryHoldsEveryLawHeaderOnceAndInOrder) {
+  const std::vector<std::string> names = pcdd::drag_law_names();
+  ASSERT_FALSE(names.empty());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  for (const std::string& n : names) EXPECT_EQ(pcdd::make_drag_law(n)->name(), n);
+  const auto dir = std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "core" /
+                   "include" / "pcdd" / "drag";
+  ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+  std::vector<std::string> headers;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().extension() == ".hpp") headers.push_back(f.path().stem().string());
+  std::sort(headers.begin(), headers.end());
+  EXPECT_EQ(headers, names) << "a header of " << dir << " without a registered law, or back";
 }
 
 TEST(DragLaws, UnknownNameListsKnownNames) {
   try {
-    pcdd::make_drag_law("Stokes");
+    pcdd::make_drag_law("NoSuchLaw");
     FAIL() << "no exception";
   } catch (const pcdd::InvalidArgument& e) {
     const std::string msg = e.what();
     EXPECT_EQ(e.argument(), "drag law");
-    EXPECT_NE(msg.find("Stokes"), std::string::npos);
+    EXPECT_NE(msg.find("NoSuchLaw"), std::string::npos);
     for (const std::string& n : pcdd::drag_law_names()) EXPECT_NE(msg.find(n), std::string::npos) << n;
   }
 }
@@ -109,42 +125,154 @@ TEST(DragLaws, PcddEqualsSchillerNaumannAtPorosityOne) {
 }
 
 TEST(DragLaws, GidaspowSwitchesExactlyAtPointEight) {
-  const double below = std::nextafter(pcdd::drag::Gidaspow::switch_porosity, 0.0);
+  const double below = std::nextafter(pcdd::drag::Gidaspow::published_switch_porosity, 0.0);
   for (double slip : {0.0, 0.3, 3.0}) {
     EXPECT_EQ(beta("Gidaspow", input(below, slip)), beta("Ergun", input(below, slip)));
     EXPECT_EQ(beta("Gidaspow", input(0.8, slip)), beta("WenYu", input(0.8, slip)));
   }
 }
 
-// β at zero slip equals each law's analytic Stokes limit (written in its header), and the
-// law approaches it continuously (no 0·∞ in the closed forms).
-TEST(DragLaws, FiniteStokesLimitEqualsAnalyticValue) {
-  const double stokes = 3.0 * M_PI * kMu * kD;
-  struct Limit {
+// Coefficients (<Law>Coeffs on the gas side). Moving Gidaspow's switch porosity hands a point
+// to the law on the other side of it: the hand-worked Wen–Yu value at ε = 0.45 (Ergun's by
+// default), and Ergun's exchange coefficient written out here at ε = 0.85 (Wen–Yu's by default).
+TEST(DragLaws, GidaspowSwitchPorosityMovesTheSwitch) {
+  const auto at_04 = pcdd::make_drag_law("Gidaspow", {{"switchPorosity", 0.4}});
+  EXPECT_NEAR(at_04->beta(input(0.45, 0.1)), 7.514910214139347e-08, 1e-12 * 7.5e-08);  // WenYu
+  EXPECT_NEAR(beta("Gidaspow", input(0.45, 0.1)), 8.84636802758341e-08, 1e-12 * 8.8e-08);  // Ergun
+
+  const double eps = 0.85, w = 1.0, phi = 1.0 - eps, vp = M_PI * kD * kD * kD / 6.0;
+  const double k_ergun = 150.0 * phi * phi * kMu / (eps * kD * kD) + 1.75 * phi * kRho * w / kD;
+  const auto at_09 = pcdd::make_drag_law("Gidaspow", {{"switchPorosity", 0.9}});
+  EXPECT_NEAR(at_09->beta(input(eps, w)), k_ergun * vp / phi, 1e-12 * k_ergun * vp / phi);
+  EXPECT_NEAR(beta("Gidaspow", input(eps, w)), 1.7989243781970528e-08, 1e-12 * 1.8e-08);  // WenYu
+
+  // The moved switch is as sharp as the published one: ε_s itself goes to Wen–Yu.
+  const auto at_06 = pcdd::make_drag_law("Gidaspow", {{"switchPorosity", 0.6}});
+  const double below = std::nextafter(0.6, 0.0);
+  EXPECT_EQ(at_06->beta(input(below, 0.3)), beta("Ergun", input(below, 0.3)));
+  EXPECT_EQ(at_06->beta(input(0.6, 0.3)), beta("WenYu", input(0.6, 0.3)));
+}
+
+// Ergun's constants changed to Macdonald et al.'s (1979) 180 and 1.8: the model-A fixed-bed
+// balance gives their modified Ergun pressure drop.
+TEST(DragLaws, ErgunConstantsGiveTheModifiedPressureDrop) {
+  const double eps = 0.45, u_sup = 0.01, phi = 1.0 - eps, vp = M_PI * kD * kD * kD / 6.0;
+  const auto law =
+      pcdd::make_drag_law("Ergun", {{"viscousConstant", 180.0}, {"inertialConstant", 1.8}});
+  const double dpdz = phi / vp * law->beta(input(eps, u_sup / eps)) * (u_sup / eps) / eps;
+  const double macdonald = 180.0 * kMu * phi * phi * u_sup / (eps * eps * eps * kD * kD) +
+                           1.8 * kRho * phi * u_sup * u_sup / (eps * eps * eps * kD);
+  EXPECT_NEAR(dpdz, macdonald, 1e-12 * macdonald);
+}
+
+// A law holds every coefficient it declares: the published value unless one was given.
+TEST(DragLaws, CoefficientsInUseArePublishedUnlessGiven) {
+  EXPECT_EQ(pcdd::make_drag_law("Gidaspow")->coefficients(),
+            (pcdd::DragCoefficients{{"switchPorosity", 0.8}}));
+  EXPECT_EQ(pcdd::make_drag_law("Ergun")->coefficients(),
+            (pcdd::DragCoefficients{{"inertialConstant", 1.75}, {"viscousConstant", 150.0}}));
+  EXPECT_EQ(pcdd::make_drag_law("Ergun", {{"inertialConstant", 1.8}})->coefficients(),
+            (pcdd::DragCoefficients{{"inertialConstant", 1.8}, {"viscousConstant", 150.0}}));
+  EXPECT_TRUE(pcdd::make_drag_law("PCDD")->coefficients().empty());
+  for (const std::string& n : pcdd::drag_law_names()) {
+    const auto law = pcdd::make_drag_law(n);
+    const auto& declared = pcdd::drag_law_coefficients(n);
+    EXPECT_EQ(law->coefficients().size(), declared.size()) << n;
+    for (const pcdd::DragCoefficient& c : declared) {
+      EXPECT_EQ(law->coefficients().at(c.name), c.published) << n << " " << c.name;
+      EXPECT_TRUE(c.published > c.lower && c.published <= c.upper) << n << " " << c.name;
+    }
+  }
+}
+
+TEST(DragLaws, UnknownCoefficientNamesLawKeyAndKnownOnes) {
+  try {
+    pcdd::make_drag_law("Gidaspow", {{"switchPorosit", 0.7}});
+    FAIL() << "no exception";
+  } catch (const pcdd::InvalidArgument& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"Gidaspow", "'switchPorosit'", "known: switchPorosity"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " not in: " << msg;
+  }
+  try {
+    pcdd::make_drag_law("PCDD", {{"exponent", 3.7}});
+    FAIL() << "no exception";
+  } catch (const pcdd::InvalidArgument& e) {
+    const std::string msg = e.what();
+    for (const char* part : {"PCDD", "'exponent'", "no coefficients"})
+      EXPECT_NE(msg.find(part), std::string::npos) << part << " not in: " << msg;
+  }
+}
+
+TEST(DragLaws, CoefficientOutOfRangeNamesItAndTheValue) {
+  struct Bad {
     const char* law;
-    double eps, beta0;
+    const char* key;
+    double value;
+    const char* shown;
   };
-  const double kh_f0_03 = 9.850021254185842;  // F0(φ = 0.3), MFiX formula, python3
-  const Limit limits[] = {
-      {"SchillerNaumann", 0.5, stokes},
-      {"PCDD", 0.5, stokes * std::pow(0.5, -1.7)},
-      {"WenYu", 0.5, stokes * std::pow(0.5, -2.65)},
-      {"Ergun", 0.5, 25.0 * M_PI * kMu * kD * 0.5 / 0.5},
-      {"Gidaspow", 0.9, stokes * std::pow(0.9, -2.65)},
-      {"DiFelice", 0.5, 2.88 * M_PI * kMu * kD * std::pow(0.5, -2.7)},
-      {"KochHill", 1.0, stokes},                                        // φ <= 0.01: F = 1
-      {"KochHill", 0.7, stokes * 0.49 * kh_f0_03},                      // 3πμd ε² F0
-      {"KochHill", 0.5, 30.0 * M_PI * kMu * kD * 0.5 / 0.5},            // F0 = 10φ/ε³ (CK)
-      {"Beetstra", 1.0, stokes},
-      {"Beetstra", 0.6, stokes * 0.6 * (10.0 * 0.4 / 0.36 + 0.36 * (1.0 + 1.5 * std::sqrt(0.4)))},
+  const Bad bad[] = {
+      {"Gidaspow", "switchPorosity", 1.5, "1.5"},  {"Gidaspow", "switchPorosity", 0.0, "got 0"},
+      {"Gidaspow", "switchPorosity", NAN, "nan"},  {"Ergun", "viscousConstant", -150.0, "-150"},
+      {"Ergun", "inertialConstant", INFINITY, "inf"},
   };
-  for (const Limit& l : limits) {
+  for (const Bad& b : bad) {
+    try {
+      pcdd::make_drag_law(b.law, {{b.key, b.value}});
+      ADD_FAILURE() << b.law << " " << b.key << " " << b.value << " accepted";
+    } catch (const pcdd::InvalidArgument& e) {
+      const std::string msg = e.what();
+      for (const char* part : {b.law, b.key, b.shown})
+        EXPECT_NE(msg.find(part), std::string::npos) << part << " not in: " << msg;
+    }
+  }
+}
+
+// β at zero slip: each law's analytic Stokes limit (written in its header).
+struct Limit {
+  const char* law;
+  double eps, beta0;
+};
+const double kStokes = 3.0 * M_PI * kMu * kD;
+const double kKochHillF0At03 = 9.850021254185842;  // F0(φ = 0.3), MFiX formula, python3
+const Limit kStokesLimits[] = {
+    {"SchillerNaumann", 0.5, kStokes},
+    {"PCDD", 0.5, kStokes * std::pow(0.5, -1.7)},
+    {"WenYu", 0.5, kStokes * std::pow(0.5, -2.65)},
+    {"Ergun", 0.5, 25.0 * M_PI * kMu * kD * 0.5 / 0.5},
+    {"Gidaspow", 0.9, kStokes * std::pow(0.9, -2.65)},
+    {"DiFelice", 0.5, 2.88 * M_PI * kMu * kD * std::pow(0.5, -2.7)},
+    {"KochHill", 1.0, kStokes},                                       // φ <= 0.01: F = 1
+    {"KochHill", 0.7, kStokes * 0.49 * kKochHillF0At03},              // 3πμd ε² F0
+    {"KochHill", 0.5, 30.0 * M_PI * kMu * kD * 0.5 / 0.5},            // F0 = 10φ/ε³ (CK)
+    {"Beetstra", 1.0, kStokes},
+    {"Beetstra", 0.6, kStokes * 0.6 * (10.0 * 0.4 / 0.36 + 0.36 * (1.0 + 1.5 * std::sqrt(0.4)))},
+};
+
+// ... and the law approaches it continuously (no 0·∞ in the closed forms).
+TEST(DragLaws, FiniteStokesLimitEqualsAnalyticValue) {
+  for (const Limit& l : kStokesLimits) {
     const double b0 = beta(l.law, input(l.eps, 0.0));
     EXPECT_TRUE(std::isfinite(b0)) << l.law;
     EXPECT_NEAR(b0, l.beta0, 1e-12 * l.beta0) << l.law << " eps=" << l.eps;
     // 1e-9 m/s is Re ~ 4e-9: the inertial corrections (smallest power Re^0.5) are < 1e-4.
     EXPECT_NEAR(beta(l.law, input(l.eps, 1e-9)), l.beta0, 1e-3 * l.beta0) << l.law;
   }
+}
+
+// A law of the registry without hand-worked values or a Stokes limit here is a failure, not a
+// law that goes untested.
+TEST(DragLaws, EveryLawHasReferenceValues) {
+  for (const std::string& n : pcdd::drag_law_names()) {
+    const auto hand = std::count_if(std::begin(kHandValues), std::end(kHandValues),
+                                    [&](const HandValue& v) { return n == v.law; });
+    const auto limit = std::count_if(std::begin(kStokesLimits), std::end(kStokesLimits),
+                                     [&](const Limit& l) { return n == l.law; });
+    EXPECT_GE(hand, 1) << "drag law " << n << " has no row in kHandValues (tests/core/test_drag_laws.cpp)";
+    EXPECT_GE(limit, 1) << "drag law " << n << " has no row in kStokesLimits (tests/core/test_drag_laws.cpp)";
+  }
+  for (const HandValue& v : kHandValues) EXPECT_NO_THROW(pcdd::make_drag_law(v.law)) << v.law;
+  for (const Limit& l : kStokesLimits) EXPECT_NO_THROW(pcdd::make_drag_law(l.law)) << l.law;
 }
 
 // Ergun's β in the model-A fixed-bed balance, −∇p = n β |w| / ε with n = φ/V_p and

@@ -31,6 +31,7 @@
 // Reynolds numbers: particle_reynolds() below is the INTERSTITIAL Re = ρ_g |w| d / μ_g.
 // Laws based on the superficial Re_s = ε Re (Wen–Yu, Di Felice, Beetstra; Koch–Hill uses
 // ε Re / 2) say so in their header.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,19 +46,60 @@ struct DragInput {
   double gas_viscosity;  // μ_g > 0 [Pa s]
 };
 
+// A coefficient a law declares: the name a user writes (pcddFoam: an entry of <Law>Coeffs),
+// the published value (the default, so that a law without given coefficients is the published
+// law), and the range a given value must lie in: finite and lower < value <= upper.
+struct DragCoefficient {
+  std::string name;
+  double published;
+  double lower, upper;
+  std::string meaning;  // one line, for listings
+};
+
+// Coefficient values by name. Given to a law: only the ones to change. Held by a law: every
+// declared one, published values filled in.
+using DragCoefficients = std::map<std::string, double>;
+
 class DragLaw {
  public:
   virtual ~DragLaw() = default;
-  virtual const char* name() const = 0;
+  const char* name() const { return name_.c_str(); }
   // β [kg/s]; validates the input (InvalidArgument naming the field).
   virtual double beta(const DragInput& in) const = 0;
+  // The values in use of every coefficient the law declares.
+  const DragCoefficients& coefficients() const { return coefficients_; }
+
+  // What a law without coefficients declares (a law with some hides this with its own).
+  static const std::vector<DragCoefficient>& declared_coefficients();
+
+ protected:
+  // `given` is checked against `declared` (resolve_drag_coefficients).
+  DragLaw(std::string name, const std::vector<DragCoefficient>& declared,
+          const DragCoefficients& given);
+
+ private:
+  std::string name_;
+  DragCoefficients coefficients_;
 };
 
-// Runtime selection by name ("PCDD", "SchillerNaumann", "WenYu", "Ergun", "Gidaspow",
-// "DiFelice", "KochHill", "Beetstra"). Unknown name → InvalidArgument("drag law", ...) whose
-// message lists the known names.
-std::unique_ptr<DragLaw> make_drag_law(const std::string& name);
+// Every declared coefficient, the given value where there is one, else the published one.
+// A given name the law does not declare → InvalidArgument naming the law and the name and
+// listing the declared ones; a value that is not finite or outside (lower, upper] →
+// InvalidArgument naming the law, the coefficient, the range and the value.
+DragCoefficients resolve_drag_coefficients(const std::string& law,
+                                           const std::vector<DragCoefficient>& declared,
+                                           const DragCoefficients& given);
+
+// Runtime selection by name. The names are those of the laws registered in core/src/drag_*.cpp
+// (PCDD_REGISTER_DRAG_LAW, drag_law_registration.hpp), in alphabetical order; this registry is
+// the one list of them (`pcdd_drag_beta --list` prints it). Unknown name →
+// InvalidArgument("drag law", ...) whose message lists the known names; bad coefficients: see
+// resolve_drag_coefficients.
+std::unique_ptr<DragLaw> make_drag_law(const std::string& name,
+                                       const DragCoefficients& coefficients = {});
 std::vector<std::string> drag_law_names();
+// The coefficients the law `name` declares (unknown name: as make_drag_law).
+const std::vector<DragCoefficient>& drag_law_coefficients(const std::string& name);
 
 // Particle Reynolds number ρ_g |w| d_p / μ_g (superficial forms are each law's business).
 double particle_reynolds(const DragInput& in);

@@ -17,7 +17,8 @@ namespace pcdd::drag {
 
 class Beetstra final : public DragLaw {
  public:
-  const char* name() const override { return "Beetstra"; }
+  explicit Beetstra(const DragCoefficients& given = {})
+      : DragLaw("Beetstra", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
   // The dimensionless F(φ, Re) above (Re superficial); φ in [0, 1).
   static double normalised_drag(double phi, double re_superficial);

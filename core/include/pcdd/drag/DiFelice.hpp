@@ -17,7 +17,8 @@ namespace pcdd::drag {
 
 class DiFelice final : public DragLaw {
  public:
-  const char* name() const override { return "DiFelice"; }
+  explicit DiFelice(const DragCoefficients& given = {})
+      : DragLaw("DiFelice", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
   // The exponent χ(Re_s); χ(0) = 3.7.
   static double chi(double re_superficial);

@@ -30,7 +30,8 @@ namespace pcdd::drag {
 
 class KochHill final : public DragLaw {
  public:
-  const char* name() const override { return "KochHill"; }
+  explicit KochHill(const DragCoefficients& given = {})
+      : DragLaw("KochHill", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
   // The dimensionless F(φ, Re) above (Re = ε ρ |w| d / (2 μ)); φ in [0, 1).
   static double normalised_force(double phi, double re_half_superficial);

@@ -17,7 +17,8 @@ namespace pcdd::drag {
 
 class PCDD final : public DragLaw {
  public:
-  const char* name() const override { return "PCDD"; }
+  explicit PCDD(const DragCoefficients& given = {})
+      : DragLaw("PCDD", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
 };
 

@@ -16,7 +16,8 @@ namespace pcdd::drag {
 
 class SchillerNaumann final : public DragLaw {
  public:
-  const char* name() const override { return "SchillerNaumann"; }
+  explicit SchillerNaumann(const DragCoefficients& given = {})
+      : DragLaw("SchillerNaumann", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
 
   // The single-sphere β at Reynolds number `re` (used by Wen–Yu at ε Re). No validation.

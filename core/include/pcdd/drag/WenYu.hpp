@@ -17,7 +17,8 @@ namespace pcdd::drag {
 
 class WenYu final : public DragLaw {
  public:
-  const char* name() const override { return "WenYu"; }
+  explicit WenYu(const DragCoefficients& given = {})
+      : DragLaw("WenYu", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
 };
 
