@@ -20,9 +20,10 @@ dragModel::dragModel(const dictionary& dict)
             << "; known drag laws: " << names << exit(FatalIOError);
     }
     name_ = dict.get<word>("dragModel");
+    const std::vector<::pcdd::DragCoefficient>* declared = nullptr;
     try
     {
-        law_ = ::pcdd::make_drag_law(name_);
+        declared = &::pcdd::drag_law_coefficients(name_);
     }
     catch (const ::pcdd::InvalidArgument& e)
     {
@@ -35,12 +36,29 @@ dragModel::dragModel(const dictionary& dict)
     coeffs_ = &coeffs;
     if (dict.isDict(name_ + "Coeffs"))
     {
-        // porosity here, the kernel's entries read by kernelPorosity.
-        checkKnownEntries
-        (
-            coeffs, wordList({"porosity", "h", "lambda", "fillingRatio", "porosityFloor"})
-        );
+        // porosity here, the kernel's entries read by kernelPorosity, the law's own
+        // coefficients below.
+        wordList known({"porosity", "h", "lambda", "fillingRatio", "porosityFloor"});
+        for (const auto& c : *declared) known.append(word(c.name));
+        checkKnownEntries(coeffs, known);
     }
+
+    // The law's coefficients given in <name>Coeffs; the others keep their published values.
+    ::pcdd::DragCoefficients given;
+    for (const auto& c : *declared)
+    {
+        if (coeffs.found(c.name)) given[c.name] = coeffs.get<scalar>(c.name);
+    }
+    try
+    {
+        law_ = ::pcdd::make_drag_law(name_, given);
+    }
+    catch (const ::pcdd::InvalidArgument& e)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "in " << coeffs.name() << ": " << e.what() << exit(FatalIOError);
+    }
+
     const word porosity = coeffs.lookupOrDefault<word>("porosity", "cell");
     if (porosity == "kernel")
     {
@@ -52,7 +70,14 @@ dragModel::dragModel(const dictionary& dict)
             << "entry 'porosity' in " << coeffs.name() << " is '" << porosity
             << "'; valid: cell kernel" << exit(FatalIOError);
     }
-    Info<< "pcddFoam: drag law " << name_ << " fed the "
+    Info<< "pcddFoam: drag law " << name_;
+    const char* sep = " (";
+    for (const auto& kv : law_->coefficients())
+    {
+        Info<< sep << kv.first.c_str() << " " << kv.second;
+        sep = ", ";
+    }
+    Info<< (law_->coefficients().empty() ? "" : ")") << " fed the "
         << (kernel_ ? "particle's kernel" : "cell") << " porosity" << endl;
 }
 

@@ -6,9 +6,13 @@
       ErgunCoeffs                 // optional <name>Coeffs sub-dictionary
       {
           porosity    cell;       // cell | kernel: which porosity the law is fed
+          viscousConstant 150;    // the law's own coefficients (published values
+                                  // by default; pcdd_drag_beta --coefficients)
       }
-  The law itself is pcdd::make_drag_law(name) from core/; an unknown name is a
-  FatalIOError that lists the known names.
+  The law itself is pcdd::make_drag_law(name, coefficients) from core/; an unknown
+  name is a FatalIOError that lists the known names, an unknown entry in
+  <name>Coeffs one naming the entry and the dictionary, a coefficient out of its
+  range one naming it, the range and the value.
 \*---------------------------------------------------------------------------*/
 
 #ifndef pcddDragModel_H

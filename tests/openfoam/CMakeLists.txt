@@ -9,6 +9,7 @@ set(_pcdd_of_checks
   channel_poiseuille      # plane Poiseuille profile within 1 %
   bed3D_Ergun             # packed bed, eps 0.45: pressure drop within 2 % of Ergun
   bed3D_WenYu             # the same with Wen-Yu against its closed form
+  bed3D_GidaspowSwitch    # Gidaspow, switchPorosity 0.4 (GidaspowCoeffs): Wen-Yu's closed form, not Ergun's
   bed2D_Ergun             # quasi-2D bed (2D -> 3D porosity convention) vs the force balance on its spheres
   bed2D_kernel            # drag fed the kernel porosity = hand computation
   randomBed_conservation  # drag sums, solid volume, gas flux in = out
@@ -25,6 +26,7 @@ set(_pcdd_of_bad
   misspeltParticleSourceEntryNone misspeltParticleSourceEntryFile
   misspeltParticleSourceEntrySocket misspeltParticleSourceEntryInProcess
   kernelPorosityWithoutH kernelPorosityLambdaAndFill kernelNegativeH
+  unknownDragCoefficient dragCoefficientOutOfRange
 )
 foreach(bad IN LISTS _pcdd_of_bad)
   list(APPEND _pcdd_of_checks bad_${bad})

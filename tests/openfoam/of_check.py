@@ -223,16 +223,20 @@ def check_channel_poiseuille():
     print("PASS")
 
 
-def _bed3d(law):
+def _bed3d(law, coeffs=None):
+    """coeffs: the text of the law's <law>Coeffs (default: none, cell porosity)."""
     d_p, per_cell = 200e-6, 131
-    c = case("bed3D", "bed3D_" + law)
+    c = case("bed3D", "bed3D_" + law + ("_coeffs" if coeffs else ""))
     parts = stratified_bed(2, 6, 2, 1e-3, 1e-3, 1e-3, 3e-3, 6, per_cell, d_p, 3, False)
     write_particles(os.path.join(c, "constant", "particles.dat"), parts)
     props = os.path.join(c, "constant", "pcddProperties")
     s = open(props).read().replace("dragModel       Ergun;", "dragModel       %s;" % law)
+    if coeffs:
+        s += "%sCoeffs { %s }\n" % (law, coeffs)
     open(props, "w").write(s)
     block_mesh(c)
-    solver(c)
+    _, out = solver(c)
+    print("\n".join(l for l in out.splitlines() if l.startswith("pcddFoam: drag law")))
     t = latest_time(c)
     alpha = read_internal(os.path.join(c, t, "alpha"))
     bed = [alpha[k] for k in cells_in_rows(2, 12, 2, range(3, 9))]
@@ -254,6 +258,22 @@ def check_bed3d(law, ref):
                                                                             100 * err))
     if abs(err) > 0.02:
         fail("pressure drop differs from the correlation by more than 2 %")
+    print("PASS")
+
+
+def check_bed3d_gidaspow_switch():
+    """Gidaspow with its switch porosity moved from 0.8 to 0.4 (GidaspowCoeffs): the bed at
+    eps 0.45, Ergun's by default, gets Wen-Yu's drag, so the pressure drop is Wen-Yu's closed
+    form (within 2 %, as bed3D_WenYu) and not Ergun's."""
+    dp, eps, d_p = _bed3d("Gidaspow", "porosity cell; switchPorosity 0.4;")
+    wen_yu, ergun = wen_yu_dpdl(eps, 0.5, d_p) * 6e-3, ergun_dpdl(eps, 0.5, d_p) * 6e-3
+    err, off = (dp - wen_yu) / wen_yu, (dp - ergun) / ergun
+    print("Gidaspow, switchPorosity 0.4, eps %.4f: pressure drop %.3f Pa, Wen-Yu %.3f Pa (%+.3f %%), "
+          "Ergun %.3f Pa (%+.3f %%)" % (eps, dp, wen_yu, 100 * err, ergun, 100 * off))
+    if abs(err) > 0.02:
+        fail("pressure drop differs from Wen-Yu's by more than 2 %")
+    if abs(off) < 0.05:
+        fail("pressure drop within 5 % of Ergun's: the switch did not move")
     print("PASS")
 
 
@@ -578,6 +598,12 @@ BAD = {
     "misspeltCoeffsEntry": ("pcddProperties", "dragModel SchillerNaumann;",
                             "dragModel SchillerNaumann; SchillerNaumannCoeffs { porosty kernel; }",
                             ["unknown entry 'porosty'", "SchillerNaumannCoeffs", "porosity"]),
+    "unknownDragCoefficient": ("pcddProperties", "dragModel SchillerNaumann;",
+                               "dragModel Gidaspow; GidaspowCoeffs { switchPorosty 0.7; }",
+                               ["unknown entry 'switchPorosty'", "GidaspowCoeffs", "switchPorosity"]),
+    "dragCoefficientOutOfRange": ("pcddProperties", "dragModel SchillerNaumann;",
+                                  "dragModel Gidaspow; GidaspowCoeffs { switchPorosity 1.5; }",
+                                  ["'switchPorosity'", "GidaspowCoeffs", "Gidaspow", "(0, 1]", "1.5"]),
     "misspeltParticleSourceEntryNone": ("pcddProperties", "particleSource { type none; }",
                                         'particleSource { type none; file "constant/particles.dat"; }',
                                         ["unknown entry 'file'", "particleSource", "(known: type)"]),
@@ -646,6 +672,7 @@ CHECKS = {
     "channel_poiseuille": check_channel_poiseuille,
     "bed3D_Ergun": lambda: check_bed3d("Ergun", ergun_dpdl),
     "bed3D_WenYu": lambda: check_bed3d("WenYu", wen_yu_dpdl),
+    "bed3D_GidaspowSwitch": check_bed3d_gidaspow_switch,
     "bed2D_Ergun": check_bed2d_ergun,
     "bed2D_kernel": check_bed2d_kernel,
     "randomBed_conservation": check_random_bed_conservation,
