@@ -10,7 +10,7 @@
 namespace pcdd::peers {
 
 UniformGas::UniformGas(UniformGasOptions options)
-    : o_(std::move(options)), law_(make_drag_law(o_.drag_law)) {}
+    : o_(std::move(options)), law_(make_drag_law(o_.drag_law, o_.drag_coefficients)) {}
 
 UniformGas::~UniformGas() = default;
 

@@ -3,7 +3,7 @@
 // motion, optional uniform pressure gradient), with no mesh: shared by the socket peer
 // (uniform_gas_peer) and in-process CFD sides in tests, so both compute exactly the same.
 //
-// Each coupling step: β per particle from pcdd::make_drag_law(NAME) at the particle's slip
+// Each coupling step: β per particle from pcdd::make_drag_law(NAME, COEFFICIENTS) at the particle's slip
 // |u − v| and porosity (its kernel ε_i with porosity_source kernel; the uniform cell porosity,
 // default 1, with cell), the gas velocity and the pressure gradient; then the drag impulse each
 // particle got is added up (the gas receives its negative).
@@ -15,10 +15,7 @@
 
 #include "pcdd/coupling/coupling_settings.hpp"
 #include "pcdd/coupling/exchange_data.hpp"
-
-namespace pcdd {
-class DragLaw;
-}
+#include "pcdd/drag_law.hpp"
 
 namespace pcdd::peers {
 
@@ -29,13 +26,14 @@ struct UniformGasOptions {
   double density = 1.28;                      // [kg/m^3]
   double viscosity = 1.7e-5;                  // [Pa s]
   std::string drag_law = "SchillerNaumann";
+  DragCoefficients drag_coefficients;         // the law's coefficients to change (pcddFoam: <law>Coeffs)
   std::string porosity_source = "cell";
   double cell_porosity = 1.0;
 };
 
 class UniformGas {
  public:
-  // Throws pcdd::InvalidArgument for an unknown drag law.
+  // Throws pcdd::InvalidArgument for an unknown drag law or a bad coefficient.
   explicit UniformGas(UniformGasOptions options);
   ~UniformGas();
 

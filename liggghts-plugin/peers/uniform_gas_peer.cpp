@@ -5,8 +5,11 @@
 //
 //   uniform_gas_peer --endpoint tcp:127.0.0.1:PORT|unix:PATH --dt-cfd DT --steps N
 //       [--gas-velocity UX UY UZ] [--density RHO] [--viscosity MU] [--drag-law NAME]
-//       [--porosity-source cell|kernel] [--cell-porosity EPS] [--pressure-gradient GX GY GZ]
+//       [--drag-coefficient KEY VALUE]... [--porosity-source cell|kernel] [--cell-porosity EPS]
+//       [--pressure-gradient GX GY GZ]
 //       [--connect-timeout S] [--read-timeout S] [--write-endpoint FILE] [--report FILE]
+// --drag-coefficient changes one of the law's coefficients (pcdd_drag_beta --coefficients lists
+// them; pcddFoam reads the same from <law>Coeffs); repeat it for several.
 //
 // Each coupling step: β, u and ∇p at every particle of the uniform gas (uniform_gas.hpp, the
 // physics shared with in-process CFD sides); then it receives the drag impulse each particle
@@ -41,6 +44,7 @@ struct Options {
   std::cerr << "uniform_gas_peer: ERROR: " << what << "\n"
             << "usage: uniform_gas_peer --endpoint tcp:HOST:PORT|unix:PATH --dt-cfd DT --steps N\n"
                "  [--gas-velocity UX UY UZ] [--density RHO] [--viscosity MU] [--drag-law NAME]\n"
+               "  [--drag-coefficient KEY VALUE]...\n"
                "  [--porosity-source cell|kernel] [--cell-porosity EPS]\n"
                "  [--pressure-gradient GX GY GZ] [--connect-timeout S] [--read-timeout S]\n"
                "  [--write-endpoint FILE] [--report FILE]\n";
@@ -85,6 +89,10 @@ Options parse(int argc, char** argv) {
     } else if (a == "--density") o.gas.density = positive(i, argc, argv, a);
     else if (a == "--viscosity") o.gas.viscosity = positive(i, argc, argv, a);
     else if (a == "--drag-law") o.gas.drag_law = word(i, argc, argv, a);
+    else if (a == "--drag-coefficient") {  // one of the law's coefficients (checked by the law)
+      const std::string key = word(i, argc, argv, a);
+      o.gas.drag_coefficients[key] = number(i, argc, argv, a + " " + key);
+    }
     else if (a == "--porosity-source") {
       o.gas.porosity_source = word(i, argc, argv, a);
       if (o.gas.porosity_source != "cell" && o.gas.porosity_source != "kernel")
@@ -114,7 +122,7 @@ int main(int argc, char** argv) {
   try {
     gas = std::make_unique<pcdd::peers::UniformGas>(o.gas);
   } catch (const std::exception& e) {
-    usage_error(std::string("option --drag-law: ") + e.what());
+    usage_error(std::string("option --drag-law / --drag-coefficient: ") + e.what());
   }
 
   std::unique_ptr<pcdd::coupling::Participant> peer;
