@@ -1,7 +1,8 @@
 // β of pcdd::core's drag laws for the stability matrix (tests/stability/stability_matrix.py):
 // reads lines "LAW EPS SLIP D RHO_G MU_G" from stdin and prints, per line, "LAW EPS SLIP BETA"
 // (%.17g) or "LAW EPS SLIP error: MESSAGE" when the law refuses the input. The script checks
-// the numbers against formulas it computes itself.
+// the numbers against formulas it computes itself. `--list` prints the names of every law
+// (pcdd::drag_law_names), one per line: the laws the script goes through.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -10,7 +11,11 @@
 
 #include "pcdd/drag_law.hpp"
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--list") {
+    for (const std::string& name : pcdd::drag_law_names()) std::printf("%s\n", name.c_str());
+    return 0;
+  }
   std::string line;
   while (std::getline(std::cin, line)) {
     std::istringstream in(line);

@@ -565,7 +565,20 @@ def group_size():
                first(r["warnings"], "relaxation"), checks)
 
 
-LAWS = ("PCDD", "SchillerNaumann", "WenYu", "Ergun", "Gidaspow", "DiFelice", "KochHill", "Beetstra")
+_LAWS = []
+
+
+def drag_laws():
+    """Every law of pcdd::core: the registry (drag_probe --list), the one list of names."""
+    if not _LAWS:
+        out = subprocess.run([ARGS.drag_probe, "--list"], stdout=subprocess.PIPE, text=True,
+                             timeout=30, check=True).stdout.split()
+        if not out:
+            sys.exit("stability_matrix.py: drag_probe --list gave no drag law")
+        _LAWS.extend(out)
+    return _LAWS
+
+
 EPS_GRID = (0.2, 0.36, 0.5, 0.8 - 1e-9, 0.8, 1 - 66 / (720 * 2.5 ** 3), 1.0)
 SLIP_GRID = (0.0, 1e-3, 0.1, 1.7, 30.0)
 
@@ -603,11 +616,11 @@ def law_limits(law, b):
 
 
 def group_drag():
-    points = [(law, e, s) for law in LAWS for e in EPS_GRID for s in SLIP_GRID]
-    points += [(law, 0.0, 0.1) for law in LAWS]
+    points = [(law, e, s) for law in drag_laws() for e in EPS_GRID for s in SLIP_GRID]
+    points += [(law, 0.0, 0.1) for law in drag_laws()]
     b = probe(points)
     dt, n = 1e-5, 10
-    for law in LAWS:
+    for law in drag_laws():
         checks = []
         bad = [(e, s) for e in EPS_GRID for s in SLIP_GRID
                if not (isinstance(b[(law, e, s)], float) and math.isfinite(b[(law, e, s)])
@@ -624,8 +637,11 @@ def group_drag():
                 compared += 1
                 got = b[(law, e, sl)]
                 worst = max(worst, abs(got - ref) / ref if ref else abs(got))
+        # A law of the registry without a formula in beta_law above is a failure, not a skip.
         checks.append((f"beta = the law's formula written here at {compared} points: largest "
-                       f"relative difference {worst:.1e} (<= 1e-10)", worst <= 1e-10))
+                       f"relative difference {worst:.1e} (<= 1e-10)" if compared else
+                       f"no formula for {law} in beta_law (tests/stability/stability_matrix.py)",
+                       compared > 0 and worst <= 1e-10))
         refused = b[(law, 0.0, 0.1)]
         checks.append(("eps = 0 refused with an error naming 'porosity'",
                        isinstance(refused, str) and "porosity" in refused))
@@ -764,13 +780,14 @@ def group_porosity():
            "runs", ("runs: " if ok else "fails: ") + f"{clamped} of 125 clamped to 0.36 (each of 11 evaluations), drag finite",
            w, checks)
     checks = []
-    for law in LAWS[1:]:
+    others = [law for law in drag_laws() if law != "PCDD"]
+    for law in others:
         r, c, (n0, n1) = kernel_drag_case(f"towards packing {law}", "", lattice, 3.0, 2.5 * D, law=law)
         checks += [(f"{law}: {c[0][0]}", c[0][1])] + c[1:] + [
             (f"{law}: {n0} clamped (step 0)", n0 == clamped)]
     ok = all(p for _, p in checks)
     record("porosity", "towards packing, the other drag laws", "the same lattice, each of the "
-           "other seven laws on the kernel porosity", "runs", ("runs: " if ok else "fails: ") +
+           f"other {len(others)} laws on the kernel porosity", "runs", ("runs: " if ok else "fails: ") +
            f"{clamped} of 125 clamped, drag finite and as each law gives at the floor", "", checks)
     eps1 = 1 - 66 * D ** 3 / (720 * (2.5 * D) ** 3)
     r, checks, _ = kernel_drag_case("towards 1 (lone particle)", "", [(0.0, 0.0, 0.0)], 1.0, 2.5 * D)

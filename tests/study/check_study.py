@@ -85,6 +85,19 @@ def mode_apply():
     r, _ = study("case = '.'\nrun = 'true'\nobserve = 'echo {}'\n[settings]\na = {env = 'A'}\n"
                  "[reference]\na = 1\n[sweep]\nb = [2]\n", "bad-sweep", expect_ok=False)
     check(r.returncode != 0 and "'b'" in r.stdout, "a sweep of an unknown setting: error names it")
+    # A sweep whose values a command prints (the tutorials' drag studies: pcdd_drag_beta --list).
+    import pcdd_study
+    spec = {"reference": {"law": "B"}, "settings": {"law": {"env": "L"}},
+            "sweep": {"law": {"command": "printf 'A\\nB\\nC\\n'"}}}
+    names = [n for n, _, _ in pcdd_study.variants_of(spec, WORK)]
+    check(names == ["reference", "law=A", "law=C"],
+          f"sweep from a command's output, the reference's value not run twice: {names}")
+    spec["sweep"]["law"]["command"] = "exit 3"
+    try:
+        pcdd_study.variants_of(spec, WORK)
+        check(False, "a sweep command that fails: an error")
+    except SystemExit as e:
+        check("'law'" in str(e) and "exited 3" in str(e), f"a sweep command that fails: {e}")
 
 
 def mode_settling():

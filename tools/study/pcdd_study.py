@@ -60,7 +60,23 @@ def load_spec(path):
     return spec
 
 
-def variants_of(spec):
+def sweep_values(name, values, spec_dir):
+    """A sweep's values: a list, or { command = "..." }, the words the command prints (run by
+    bash in the spec's folder), e.g. every drag law of pcdd::core (pcdd_drag_beta --list)."""
+    if isinstance(values, dict):
+        if set(values) != {"command"} or not isinstance(values["command"], str):
+            fail(f"sweep of '{name}' must be a list of values or {{ command = \"...\" }}")
+        proc = subprocess.run(["bash", "-c", values["command"]], cwd=spec_dir, text=True,
+                              stdout=subprocess.PIPE)
+        if proc.returncode != 0:
+            fail(f"sweep of '{name}': command '{values['command']}' exited {proc.returncode}")
+        values = proc.stdout.split()
+    if not isinstance(values, list) or not values:
+        fail(f"sweep of '{name}' must be a non-empty list of values")
+    return values
+
+
+def variants_of(spec, spec_dir="."):
     """The reference, then each one-at-a-time sweep value, then the explicit variants, then
     the noise run: a list of (name, settings, role)."""
     ref = dict(spec["reference"])
@@ -77,9 +93,7 @@ def variants_of(spec):
     for name, values in spec.get("sweep", {}).items():
         if name not in spec.get("settings", {}):
             fail(f"sweep of '{name}': no [settings.{name}] saying how to apply it")
-        if not isinstance(values, list) or not values:
-            fail(f"sweep of '{name}' must be a non-empty list of values")
-        for v in values:
+        for v in sweep_values(name, values, spec_dir):
             add(f"{name}={v}", {**ref, name: v}, "sweep")
     for i, var in enumerate(spec.get("variant", [])):
         var = dict(var)
@@ -200,7 +214,7 @@ def main():
     workdir = os.path.abspath(args.out or os.path.join(spec_dir, f"study-{stem}"))
     os.makedirs(workdir, exist_ok=True)
     results_path = os.path.join(workdir, "results.json")
-    variants = variants_of(spec)
+    variants = variants_of(spec, spec_dir)
     errors = study_errors.parse(spec.get("error", []))
 
     old = {}
