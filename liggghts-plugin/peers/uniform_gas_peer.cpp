@@ -22,7 +22,12 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "pcdd/coupling/coupling_error.hpp"
 #include "pcdd/coupling/participant.hpp"
@@ -40,77 +45,83 @@ struct Options {
   std::string endpoint_file, report_file;
 };
 
-[[noreturn]] void usage_error(const std::string& what) {
-  std::cerr << "uniform_gas_peer: ERROR: " << what << "\n"
-            << "usage: uniform_gas_peer --endpoint tcp:HOST:PORT|unix:PATH --dt-cfd DT --steps N\n"
-               "  [--gas-velocity UX UY UZ] [--density RHO] [--viscosity MU] [--drag-law NAME]\n"
-               "  [--drag-coefficient KEY VALUE]...\n"
-               "  [--porosity-source cell|kernel] [--cell-porosity EPS]\n"
-               "  [--pressure-gradient GX GY GZ] [--connect-timeout S] [--read-timeout S]\n"
-               "  [--write-endpoint FILE] [--report FILE]\n";
+[[noreturn]] void usage_error(const std::string& what, const std::string& help) {
+  std::cerr << "uniform_gas_peer: ERROR: " << what << "\n" << help;
   std::exit(2);
 }
 
-double number(int& i, int argc, char** argv, const std::string& opt) {
-  if (i + 1 >= argc) usage_error("option " + opt + " needs a value");
-  char* end = nullptr;
-  const char* text = argv[++i];
-  const double v = std::strtod(text, &end);
-  if (*text == '\0' || *end != '\0' || !std::isfinite(v))
-    usage_error("option " + opt + " expects a number, got '" + text + "'");
-  return v;
-}
-
-double positive(int& i, int argc, char** argv, const std::string& opt) {
-  const double v = number(i, argc, argv, opt);
-  if (!(v > 0.0)) usage_error("option " + opt + " must be positive, got " + argv[i]);
-  return v;
-}
-
-std::string word(int& i, int argc, char** argv, const std::string& opt) {
-  if (i + 1 >= argc) usage_error("option " + opt + " needs a value");
-  return argv[++i];
-}
-
+// The command line, by CLI11 (as pcdd-riser-stats): a value that is not a number of the
+// option's type, out of its range or not finite, an unknown option or a missing value is an
+// ERROR naming the option, exit status 2; --help prints the options.
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--endpoint") o.endpoint = word(i, argc, argv, a);
-    else if (a == "--dt-cfd") o.gas.dt_cfd = positive(i, argc, argv, a);
-    else if (a == "--steps") {
-      const double s = number(i, argc, argv, a);
-      if (s < 1 || s != std::floor(s)) usage_error("option --steps must be a positive integer");
-      o.steps = static_cast<long>(s);
-    } else if (a == "--gas-velocity") {
-      for (double& c : o.gas.u) c = number(i, argc, argv, a);
-    } else if (a == "--pressure-gradient") {
-      for (double& c : o.gas.grad_p) c = number(i, argc, argv, a);
-    } else if (a == "--density") o.gas.density = positive(i, argc, argv, a);
-    else if (a == "--viscosity") o.gas.viscosity = positive(i, argc, argv, a);
-    else if (a == "--drag-law") o.gas.drag_law = word(i, argc, argv, a);
-    else if (a == "--drag-coefficient") {  // one of the law's coefficients (checked by the law)
-      const std::string key = word(i, argc, argv, a);
-      o.gas.drag_coefficients[key] = number(i, argc, argv, a + " " + key);
-    }
-    else if (a == "--porosity-source") {
-      o.gas.porosity_source = word(i, argc, argv, a);
-      if (o.gas.porosity_source != "cell" && o.gas.porosity_source != "kernel")
-        usage_error("option --porosity-source must be 'cell' or 'kernel', got '" +
-                    o.gas.porosity_source + "'");
-    } else if (a == "--cell-porosity") {
-      o.gas.cell_porosity = number(i, argc, argv, a);
-      if (!(o.gas.cell_porosity > 0.0 && o.gas.cell_porosity <= 1.0))
-        usage_error("option --cell-porosity must be in (0, 1]");
-    } else if (a == "--connect-timeout") o.socket.connect_timeout = positive(i, argc, argv, a);
-    else if (a == "--read-timeout") o.socket.read_timeout = positive(i, argc, argv, a);
-    else if (a == "--write-endpoint") o.endpoint_file = word(i, argc, argv, a);
-    else if (a == "--report") o.report_file = word(i, argc, argv, a);
-    else usage_error("unknown option '" + a + "'");
+  CLI::App app{"uniform_gas_peer: the CFD participant of a pcdd coupling for a uniform gas "
+               "(no mesh); it listens, pcdd-liggghts connects"};
+  const CLI::Validator finite(
+      [](std::string& text) {
+        double v = 0.0;
+        return CLI::detail::lexical_cast(text, v) && std::isfinite(v)
+                   ? std::string()
+                   : "expects a finite number, got '" + text + "'";
+      },
+      "FINITE");
+  const CLI::Validator positive(
+      [](std::string& text) {
+        double v = 0.0;
+        return CLI::detail::lexical_cast(text, v) && std::isfinite(v) && v > 0.0
+                   ? std::string()
+                   : "expects a positive number, got '" + text + "'";
+      },
+      "POSITIVE");
+  const CLI::Validator porosity(
+      [](std::string& text) {
+        double v = 0.0;
+        return CLI::detail::lexical_cast(text, v) && v > 0.0 && v <= 1.0
+                   ? std::string()
+                   : "must be in (0, 1], got '" + text + "'";
+      },
+      "(0,1]");
+  app.add_option("--endpoint", o.endpoint, "where to listen: " + pcdd::coupling::endpoint_forms())
+      ->required();
+  app.add_option("--dt-cfd", o.gas.dt_cfd, "the gas step = coupling interval [s]")
+      ->required()->check(positive);
+  app.add_option("--steps", o.steps, "coupling steps to serve")
+      ->required()->check(CLI::Range(1L, std::numeric_limits<long>::max()));
+  std::vector<double> u(o.gas.u.begin(), o.gas.u.end()), grad_p(o.gas.grad_p.begin(), o.gas.grad_p.end());
+  app.add_option("--gas-velocity", u, "UX UY UZ [m/s]")->expected(3)->check(finite);
+  app.add_option("--pressure-gradient", grad_p, "GX GY GZ [Pa/m]")->expected(3)->check(finite);
+  app.add_option("--density", o.gas.density, "gas density [kg/m3]")->check(positive)
+      ->capture_default_str();
+  app.add_option("--viscosity", o.gas.viscosity, "gas dynamic viscosity [Pa s]")
+      ->check(positive)->capture_default_str();
+  app.add_option("--drag-law", o.gas.drag_law, "a name of pcdd_drag_beta --list")
+      ->capture_default_str();
+  std::vector<std::pair<std::string, double>> coefficients;
+  app.add_option("--drag-coefficient", coefficients,
+                 "KEY VALUE: one of the law's coefficients (pcdd_drag_beta --coefficients); "
+                 "repeat for several");
+  app.add_option("--porosity-source", o.gas.porosity_source, "the porosity fed to the drag law")
+      ->check(CLI::IsMember({"cell", "kernel"}))->capture_default_str();
+  app.add_option("--cell-porosity", o.gas.cell_porosity, "the gas's uniform porosity")
+      ->check(porosity)->capture_default_str();
+  app.add_option("--connect-timeout", o.socket.connect_timeout, "wait for the DEM side [s]")
+      ->check(positive)->capture_default_str();
+  app.add_option("--read-timeout", o.socket.read_timeout, "wait for one message [s]")
+      ->check(positive)->capture_default_str();
+  app.add_option("--write-endpoint", o.endpoint_file, "write the bound endpoint to FILE");
+  app.add_option("--report", o.report_file, "write the totals to FILE");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::exit(app.exit(e));
+  } catch (const CLI::ParseError& e) {
+    usage_error(e.what(), app.help());
   }
-  if (o.endpoint.empty()) usage_error("option --endpoint is missing");
-  if (o.gas.dt_cfd <= 0.0) usage_error("option --dt-cfd is missing");
-  if (o.steps < 1) usage_error("option --steps is missing");
+  for (int k = 0; k < 3; ++k) {
+    o.gas.u[k] = u[k];
+    o.gas.grad_p[k] = grad_p[k];
+  }
+  for (const auto& kv : coefficients) o.gas.drag_coefficients[kv.first] = kv.second;
   return o;
 }
 
@@ -122,7 +133,7 @@ int main(int argc, char** argv) {
   try {
     gas = std::make_unique<pcdd::peers::UniformGas>(o.gas);
   } catch (const std::exception& e) {
-    usage_error(std::string("option --drag-law / --drag-coefficient: ") + e.what());
+    usage_error(std::string("option --drag-law / --drag-coefficient: ") + e.what(), "");
   }
 
   std::unique_ptr<pcdd::coupling::Participant> peer;
