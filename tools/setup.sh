@@ -9,7 +9,9 @@ build=${PCDD_BUILD_DIR:-$here/build}
 jobs=${PCDD_JOBS:-$(nproc)}
 
 # libgmock-dev is not used by the code, but libgtest-dev's CMake config (GMockTargets.cmake)
-# checks that libgmock.a exists: find_package(GTest) fails without it.
+# checks that libgmock.a exists: find_package(GTest) fails without it. python3-numpy: the
+# figure scripts of doc/figures (and matplotlib itself) use it; libcli11-dev: the command
+# lines of pcdd-riser-stats and uniform_gas_peer.
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libgtest-dev libgmock-dev googletest libbenchmark-dev libcli11-dev
