@@ -65,9 +65,14 @@ target_compile_options(pcdd_foam_coupling PRIVATE -O2)
 # The particle sources, selected by name (src/particleSources/particleSourceModel.H): compiled
 # into pcddFoam itself, so that every type's registration in the run-time selection table is
 # linked (a static library would drop the objects nothing references).
+# The same for the project's linear solvers (src/linearSolvers: bandedLDLT), selected by name in
+# fvSolution from OpenFOAM's own table.
 file(GLOB PCDD_FOAM_PARTICLE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/particleSources/*.C)
-add_executable(pcddFoam pcddFoam/pcddFoam.C ${PCDD_FOAM_PARTICLE_SOURCES})
+file(GLOB PCDD_FOAM_LINEAR_SOLVERS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/linearSolvers/*.C)
+add_executable(pcddFoam pcddFoam/pcddFoam.C ${PCDD_FOAM_PARTICLE_SOURCES}
+  ${PCDD_FOAM_LINEAR_SOLVERS})
 target_include_directories(pcddFoam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pcddFoam
   ${CMAKE_CURRENT_SOURCE_DIR}/src/particleSources)
 target_link_libraries(pcddFoam PRIVATE

@@ -14,7 +14,7 @@ kernel porosity, Hamaker cohesion, re-feed, time steps) is the tutorial's. Check
 and between np 2+2 and np 1+1: the time-averaged outputs (mean kernel porosity of the bed, mean
 particle vertical velocity, outlet solid flux) agree within their noise. The noise is measured,
 not assumed: a third np 1+1 run of the same case perturbed at round-off level (the gas pressure
-solver's tolerance tightened tenfold, e.g. 1e-8 -> 1e-9, the kind of perturbation a decomposition
+solver's tolerance (PCG at 1e-8 in all three runs) tightened tenfold, 1e-8 -> 1e-9, the kind of perturbation a decomposition
 makes: the parallel DIC/PCG takes another path) shows how far two runs that should agree drift apart. The noise of an output is the larger of that drift and the smallest change the
 output can show (1e-12 relative for the means, one particle's mass for the flux); np 2+2 must
 lie within 3 times that noise of np 1+1.
@@ -74,8 +74,12 @@ def make_case(name, p_tolerance=None):
     if n != 1 or m != 1:
         fail(f"{control}: no endTime / writeInterval entry")
     open(control, "w").write(text)
-    if p_tolerance:  # a factor on the tutorial's own p tolerance
-        solution = os.path.join(case, "system", "fvSolution")
+    # The gas runs decomposed (np 2): the tutorial's direct p solver (bandedLDLT) needs the whole
+    # matrix on one process, so every run of this check uses stock PCG at the tolerance of the
+    # comparison (np 1 vs np 2 vs the perturbed np 1 on the same solver).
+    solution = os.path.join(case, "system", "fvSolution")
+    edit(solution, "solver bandedLDLT; tolerance 1e-6;", "solver PCG; preconditioner DIC; tolerance 1e-8;")
+    if p_tolerance:  # a factor on the p tolerance
         text = open(solution).read()
         found = re.search(r"(?m)^\s*p\s*\{[^}]*\btolerance\s+([0-9.eE+-]+);", text)
         if not found:

@@ -58,10 +58,12 @@ def riser_case(name, transport, nsteps, seed=1, dump_every=None):
         edit(os.path.join(case, "system", "blockMeshDict"), f"(2.5 40 {z}) (0 40 {z})",
              f"(2.5 10 {z}) (0 10 {z})")
     edit(os.path.join(case, "system", "blockMeshDict"), "(10 160 1)", "(10 40 1)")
-    # np 2 vs np 1 is checked particle by particle against the order of parallel sums (1e-8):
-    # p must be converged well beyond that, since the two decompositions' PCG iterations take
-    # different paths (with the tutorial's 1e-6: 2.5e-8 of the largest velocity after 2 ms).
-    edit(os.path.join(case, "system", "fvSolution"), "tolerance 1e-6;", "tolerance 1e-8;")
+    # The gas runs decomposed in mode mpi: the tutorial's direct p solver (bandedLDLT) needs the
+    # whole matrix on one process, so every run here uses stock PCG. np 2 vs np 1 is checked
+    # particle by particle against the order of parallel sums (1e-8): p converged well beyond
+    # that (PCG to 1e-6 leaves 2.5e-8 of the largest velocity after 2 ms between them).
+    edit(os.path.join(case, "system", "fvSolution"), "solver bandedLDLT; tolerance 1e-6;",
+         "solver PCG; preconditioner DIC; tolerance 1e-8;")
     control = os.path.join(case, "system", "controlDict")
     # All digits in the gas writes (the tutorial already writes 17).
     text_ = open(control).read()

@@ -48,6 +48,16 @@ endforeach()
 set_tests_properties(openfoam.randomBed_parallel openfoam.randomBed3D_parallel PROPERTIES
   PROCESSORS 2 ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH};OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
+# The direct pressure solver (bandedLDLT) against stock PCG converged to 1e-14, on the riser's
+# gas case with a fixed bed; refused on a decomposed case.
+add_test(NAME openfoam.linear_solver_bandedLDLT
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/linear_solver_check.py
+          ${PROJECT_SOURCE_DIR}/tutorials/microRiser ${CMAKE_CURRENT_BINARY_DIR}/work/linear_solver
+          $<TARGET_FILE:pcddFoam>)
+set_tests_properties(openfoam.linear_solver_bandedLDLT PROPERTIES PROCESSORS 2
+  ENVIRONMENT "${OpenFOAM_RUNTIME_ENV};PATH=${OpenFOAM_BIN_DIR}:$ENV{PATH};OMPI_MCA_btl_vader_single_copy_mechanism=none"
+  LABELS openfoam TIMEOUT 300)
+
 # Unit test of the particle file reader (plain C++, no OpenFOAM at run time).
 add_executable(openfoam_test_file_particle_source test_file_particle_source.cpp)
 target_link_libraries(openfoam_test_file_particle_source PRIVATE
