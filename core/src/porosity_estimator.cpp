@@ -16,9 +16,9 @@
 namespace pcdd {
 namespace {
 
-// The points are kept in units of h (coordinates and walls scaled once on loading), so that
-// the pair sum takes q = r / h as the distance itself: the support is then 3.
-constexpr double kSupport = 3.0;
+// The points are kept in units of the kernel's length unit s (coordinates and walls scaled
+// once on loading; s = h for the quintic), so that the pair sum takes x = r / s as the
+// distance itself and the support is the traits' `support` (kernel_traits.hpp).
 
 std::string indexed(const char* name, std::size_t i, const char* field) {
   return std::string(name) + "[" + std::to_string(i) + "]." + field;
@@ -130,9 +130,15 @@ void require_eval_within_total(std::size_t n_eval, std::size_t n_total) {
 KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     : options_(std::move(options)), simd_(from_detail(detail::best_pair_sum_isa())) {
   const PorosityOptions& o = options_;
+  kernel_ = kernel_index(o.kernel);
   if (o.dim != 2 && o.dim != 3)
     throw InvalidArgument("dim", "must be 2 (quasi-2D slab) or 3, got " + std::to_string(o.dim));
   require_positive("h", o.h);
+  with_kernel(kernel_, [&](auto tag) {
+    using K = typename decltype(tag)::type;
+    scale_ = K::length_unit(o.dim) * o.h;
+    support_units_ = K::support;
+  });
   if (!(o.porosity_floor >= 0.0 && o.porosity_floor < 1.0))
     throw InvalidArgument("porosity_floor",
                           "must lie in [0, 1), got " + number_text(o.porosity_floor));
@@ -147,7 +153,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     axes_[2] = o.slab_normal_axis;
   }
   const int dim = o.dim;
-  const double inv_h = 1.0 / o.h;
+  const double inv_s = 1.0 / scale_;
 
   for (std::size_t i = 0; i < o.planes.size(); ++i) {
     const PlaneWall& p = o.planes[i];
@@ -163,7 +169,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     MirrorPlane m{};
     const double inv = 1.0 / std::sqrt(len2);
     for (int a = 0; a < dim; ++a) {
-      m.point[a] = p.point[axes_[a]] * inv_h;  // in units of h, as the points
+      m.point[a] = p.point[axes_[a]] * inv_s;  // in units of s, as the points
       m.unit_normal[a] = p.normal[axes_[a]] * inv;
     }
     mirror_planes_.push_back(m);
@@ -178,13 +184,15 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
     // images' Jacobian weight (2R − ρ)/ρ stays <= 3 only for R >= 2 · support.
     if (c.radius < 2.0 * support())
       throw InvalidArgument(indexed("cylinders", i, "radius"),
-                            "must be >= 2 x the kernel support 3h = " + std::to_string(2.0 * support()) +
-                                " (got " + std::to_string(c.radius) + "): reduce h or drop the wall");
+                            "must be >= 2 x the " + std::string(kernel_name()) + " kernel's support " +
+                                number_text(support() / o.h) + "h = " +
+                                std::to_string(2.0 * support()) + " (got " + std::to_string(c.radius) +
+                                "): reduce h or drop the wall");
     const double len = c.axis_direction.norm();
     if (!(len > 0.0))
       throw InvalidArgument(indexed("cylinders", i, "axis_direction"), "is zero");
     MirrorCylinder m{};
-    m.radius = c.radius * inv_h;
+    m.radius = c.radius * inv_s;
     if (dim == 2) {
       // A cylinder in a slab is a circle in the slab plane: its axis must cross the slab.
       const double across = std::abs(c.axis_direction[o.slab_normal_axis]);
@@ -193,7 +201,7 @@ KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
                               "must be along slab_normal_axis in 2D (a circular wall)");
     }
     for (int a = 0; a < dim; ++a) {
-      m.axis_point[a] = c.axis_point[axes_[a]] * inv_h;
+      m.axis_point[a] = c.axis_point[axes_[a]] * inv_s;
       m.unit_axis[a] = c.axis_direction[axes_[a]] / len;
     }
     mirror_cylinders_.push_back(m);
@@ -208,7 +216,7 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* sizes
   const int dim = options_.dim;
   // V_j / t: sphere volume over the slab thickness in 2D, the sphere volume in 3D.
   const double factor = dim == 2 ? kPi / 6.0 / options_.slab_thickness : kPi / 6.0;
-  const double inv_h = 1.0 / options_.h;
+  const double inv_s = 1.0 / scale_;
   const int stride = dim + 1;
   RecordBuffer& points = work_.points;
   points.resize(n_total * stride);
@@ -220,12 +228,12 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* sizes
   const int a0 = axes_[0], a1 = axes_[1], a2 = axes_[2];
   for (std::size_t j = 0; j < n_total; ++j, rec += stride) {
     const double d = size_to_diameter * sizes[j];
-    const double x = xyz[3 * j + a0] * inv_h, y = xyz[3 * j + a1] * inv_h;
+    const double x = xyz[3 * j + a0] * inv_s, y = xyz[3 * j + a1] * inv_s;
     ok &= (d >= 0.0) & (d <= kMax) & (std::abs(x) <= kMax) & (std::abs(y) <= kMax);
     rec[0] = x;
     rec[1] = y;
     if (dim == 3) {
-      const double z = xyz[3 * j + a2] * inv_h;
+      const double z = xyz[3 * j + a2] * inv_s;
       ok &= std::abs(z) <= kMax;
       rec[2] = z;
     }
@@ -243,14 +251,16 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* sizes
         if (!std::isfinite(x))
           throw InvalidArgument("xyz", "coordinate of particle " + std::to_string(j) +
                                            " is not finite");
-        if (!std::isfinite(x * inv_h))
+        if (!std::isfinite(x * inv_s))
           throw InvalidArgument("xyz", "coordinate of particle " + std::to_string(j) +
                                            " is too large for h = " + std::to_string(options_.h));
       }
     }
   }
-  append_wall_mirrors(dim, stride, mirror_planes_, mirror_cylinders_, kSupport, points);
+  append_wall_mirrors(dim, stride, mirror_planes_, mirror_cylinders_, support_units_, points);
 }
+
+const char* KernelPorosityEstimator::kernel_name() const { return pcdd::kernel_name(kernel_); }
 
 bool KernelPorosityEstimator::instruction_set_available(PorositySimd simd) {
   return simd == PorositySimd::automatic || detail::pair_sum_isa_available(to_detail(simd));
@@ -300,7 +310,7 @@ void KernelPorosityEstimator::sums_of_sizes(const double* xyz, const double* siz
   const std::size_t m = work_.points.size() / stride;
   // The 1e-9 margin keeps every pair closer than the support within `reach` cells of each
   // other despite rounding in the binning.
-  const double s = kSupport;
+  const double s = support_units_;
   CellList& cells = work_.cells;
   std::array<double, 3> lo, hi;
   const double* pts = work_.points.data();
@@ -424,10 +434,12 @@ void KernelPorosityEstimator::sums_of_sizes(const double* xyz, const double* siz
   in.far = far;
   in.scratch = &work_.candidates;
   in.scratch_index = &work_.candidate_index;
-  detail::pair_sums(to_detail(simd_), dim, in);
+  detail::pair_sums(to_detail(simd_), kernel_, dim, in);
 
   // Back to input order; only the evaluated particles are returned.
-  const double sigma = QuinticKernel(dim, options_.h).sigma();
+  const double sigma = with_kernel(kernel_, [&](auto tag) {
+    return decltype(tag)::type::sigma(dim, scale_);
+  });
   sums.resize(n_eval);
   for (std::size_t k = 0; k < n_active; ++k) sums[active_index[k]] = sigma * acc[k];
 }
@@ -438,7 +450,7 @@ void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const do
   require_eval_within_total(n_eval, n_total);
   load_points(xyz, diameters, 1.0, "diameters", n_total);
   const int dim = options_.dim;
-  const QuinticKernel kernel(dim, options_.h);
+  const SmoothingKernel kernel(options_.kernel, dim, options_.h);
   const std::size_t stride = static_cast<std::size_t>(dim) + 1;
   const double* pts = work_.points.data();
   const std::size_t m = work_.points.size() / stride;
@@ -451,7 +463,7 @@ void KernelPorosityEstimator::solid_sums_brute_force(const double* xyz, const do
         const double d = pts[i * stride + a] - pts[j * stride + a];
         r2 += d * d;
       }
-      acc += kernel.value(std::sqrt(r2) * options_.h) * pts[j * stride + dim];  // r2 in h²
+      acc += kernel.value(std::sqrt(r2) * scale_) * pts[j * stride + dim];  // r2 in s²
     }
     sums[i] = acc;
   }

@@ -1,11 +1,25 @@
-// The porosity pair sum compiled three times: portable scalar code, AVX2 + FMA (4 lanes) and
-// AVX-512 (8 lanes), each in its own `#pragma GCC target` region so that no global -march
-// flag is needed; best_pair_sum_isa() picks one from what the CPU reports at run time. The
-// three give the same sums up to rounding (summation order, fused multiply–add): tests check
-// each available one against the brute-force sum to 1e-12.
+// The porosity pair sum compiled three times per kernel (kernel_registry.hpp): portable
+// scalar code, AVX2 + FMA (4 lanes) and AVX-512 (8 lanes), each in its own `#pragma GCC
+// target` region so that no global -march flag is needed; best_pair_sum_isa() picks one from
+// what the CPU reports at run time. The three give the same sums up to rounding (summation
+// order, fused multiply–add): tests check each available one against the brute-force sum to
+// 1e-12. The x86 parts are compiled only for x86 with GCC's target pragmas and
+// unless PCDD_NO_X86_SIMD is defined (CMake option PCDD_X86_SIMD=OFF, and the library
+// pcdd_core_portable that tests the fallback on x86); elsewhere the scalar code is the only path.
+// The kernels' shape_lanes<V> are templates from outside the target regions, always inlined
+// into them (kernel_traits.hpp): GCC's note that their vector return would change the ABI of a
+// non-AVX function (-Wpsabi) concerns a call that is never made. Before every include: the
+// note is reported at the template's place in its header.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include "porosity_pair_sums.hpp"
 
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(PCDD_NO_X86_SIMD)
+#define PCDD_PAIR_SUMS_X86 1
 #include <immintrin.h>
+#else
+#define PCDD_PAIR_SUMS_X86 0
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +27,9 @@
 #include <vector>
 #include <cstddef>
 #include <cstdint>
+
+#include "pcdd/kernel_registry.hpp"
+
 
 namespace pcdd::detail {
 namespace {
@@ -45,13 +62,13 @@ struct Scalar {
 using V = Scalar;
 #include "porosity_pair_sums.inc"
 
-void run_scalar(int dim, const PairSumInput& in) {
-  if (dim == 2) pair_sums_impl<2>(in);
-  else pair_sums_impl<3>(in);
+void run_scalar(std::size_t kernel, int dim, const PairSumInput& in) {
+  pair_sums_of(Kernels{}, kernel, dim, in);
 }
 
 }  // namespace
 
+#if PCDD_PAIR_SUMS_X86
 namespace avx2 {
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
@@ -122,9 +139,8 @@ struct V256 {
 using V = V256;
 #include "porosity_pair_sums.inc"
 }  // namespace
-void run(int dim, const PairSumInput& in) {
-  if (dim == 2) pair_sums_impl<2>(in);
-  else pair_sums_impl<3>(in);
+void run(std::size_t kernel, int dim, const PairSumInput& in) {
+  pair_sums_of(Kernels{}, kernel, dim, in);
 }
 #pragma GCC pop_options
 }  // namespace avx2
@@ -181,21 +197,27 @@ struct V512 {
 using V = V512;
 #include "porosity_pair_sums.inc"
 }  // namespace
-void run(int dim, const PairSumInput& in) {
-  if (dim == 2) pair_sums_impl<2>(in);
-  else pair_sums_impl<3>(in);
+void run(std::size_t kernel, int dim, const PairSumInput& in) {
+  pair_sums_of(Kernels{}, kernel, dim, in);
 }
 #pragma GCC pop_options
 }  // namespace avx512
+#endif  // PCDD_PAIR_SUMS_X86
 
 bool pair_sum_isa_available(PairSumIsa isa) {
   switch (isa) {
     case PairSumIsa::scalar:
       return true;
+#if PCDD_PAIR_SUMS_X86
     case PairSumIsa::avx2:
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case PairSumIsa::avx512:
       return __builtin_cpu_supports("avx512f");
+#else
+    case PairSumIsa::avx2:
+    case PairSumIsa::avx512:
+      return false;  // not compiled for this CPU
+#endif
   }
   return false;
 }
@@ -206,18 +228,23 @@ PairSumIsa best_pair_sum_isa() {
   return PairSumIsa::scalar;
 }
 
-void pair_sums(PairSumIsa isa, int dim, const PairSumInput& in) {
+void pair_sums(PairSumIsa isa, std::size_t kernel, int dim, const PairSumInput& in) {
   switch (isa) {
+#if PCDD_PAIR_SUMS_X86
     case PairSumIsa::avx512:
-      avx512::run(dim, in);
+      avx512::run(kernel, dim, in);
       return;
     case PairSumIsa::avx2:
-      avx2::run(dim, in);
+      avx2::run(kernel, dim, in);
       return;
+#else
+    case PairSumIsa::avx512:
+    case PairSumIsa::avx2:  // never available here (pair_sum_isa_available)
+#endif
     case PairSumIsa::scalar:
       break;
   }
-  run_scalar(dim, in);
+  run_scalar(kernel, dim, in);
 }
 
 }  // namespace pcdd::detail

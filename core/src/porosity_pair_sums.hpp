@@ -1,7 +1,9 @@
 #pragma once
 // Internal to pcdd::core: the inner kernel sum of the porosity estimator (doc/design.md §1.1),
-// compiled once per instruction set (porosity_pair_sums.cpp) and picked at run time, so that
-// the library needs no -march flag and still uses AVX2 / AVX-512 where the CPU has them.
+// compiled once per instruction set and kernel (porosity_pair_sums.cpp; the kernels of
+// kernel_registry.hpp) and picked at run time, so that the library needs no -march flag and
+// still uses AVX2 / AVX-512 where the CPU has them. On other CPUs (no x86, or the CMake option
+// PCDD_X86_SIMD off) only the portable scalar code is compiled.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -13,10 +15,11 @@ namespace pcdd::detail {
 
 // The evaluated (active) points and the contributing-only (passive) ones (MPI ghosts, wall
 // images), each set in cell order on the grid of `cells` as separate arrays (x, y, z in units
-// of h, so that the kernel's support is 3; weight V_j/t), each padded with at least kPairSumPadding entries after the last point so that
+// of the kernel's length unit s, in which its support is the traits' `support`; weight V_j/t),
+// each padded with at least kPairSumPadding entries after the last point so that
 // whole vectors can be read past the end of a run; start / passive_start are the sets' cell
 // starts (cell_count() + 1 entries). acc (active, padded the same) receives the unnormalised
-// sums Σ_j w(r/h) V_j/t. near_passive[c] is non-zero where a cell of c's row within the
+// sums Σ_j w(r/s) V_j/t. near_passive[c] is non-zero where a cell of c's row within the
 // support's reach along x holds a passive point.
 struct PairSumInput {
   const CellList* cells = nullptr;
@@ -49,6 +52,7 @@ enum class PairSumIsa { scalar, avx2, avx512 };
 bool pair_sum_isa_available(PairSumIsa isa);
 // The fastest available (measured, bench/core/README.md).
 PairSumIsa best_pair_sum_isa();
-void pair_sums(PairSumIsa isa, int dim, const PairSumInput& in);
+// `kernel`: index in Kernels (kernel_registry.hpp).
+void pair_sums(PairSumIsa isa, std::size_t kernel, int dim, const PairSumInput& in);
 
 }  // namespace pcdd::detail

@@ -1,6 +1,8 @@
 // Body of the porosity pair sum, included by porosity_pair_sums.cpp once per instruction set
 // inside a `#pragma GCC target` region, with `V` the vector operations of that set (lanes
-// V::L). Not a header: it has no include guard on purpose.
+// V::L), and instantiated for each kernel K of kernel_registry.hpp: the support and w(0) are
+// K's, the polynomial is K::shape_lanes<V> (kernel_traits.hpp). Not a header: it has no
+// include guard on purpose.
 //
 // The evaluated (active) points and the contributing-only (passive) ones — MPI ghosts, wall
 // images — are in two separate cell-ordered sets on one grid. Sums are wanted for active
@@ -25,7 +27,7 @@
 //     (pairs once); the partners' sums go into the buffer and are added back after the cell.
 // Each point then computes the squared distance to every candidate, and the kernel on every
 // lane, zeroed where the candidate is outside the support.
-template <int D>
+template <class K, int D>
 void pair_sums_impl(const PairSumInput& in) {
   const CellList& cells = *in.cells;
   const double* X = in.x;
@@ -44,7 +46,7 @@ void pair_sums_impl(const PairSumInput& in) {
   const bool any_passive = pstart[cells.cell_count()] > 0;
   const long nx = static_cast<long>(n[0]), ny = static_cast<long>(n[1]);
   const long nz = D == 3 ? static_cast<long>(n[2]) : 1;
-  const double support = 3.0;  // coordinates are in units of h
+  constexpr double support = K::support;  // coordinates are in units of the kernel's s
   const double edge = cells.cell_size();
   const auto& lo = cells.lower_corner();
   const double tol = in.own_half_width - support;  // the rounding margin
@@ -52,25 +54,16 @@ void pair_sums_impl(const PairSumInput& in) {
   // the support (grown by the margin): every pair inside the support passes.
   const typename V::vec vkeep2 = V::set1((support + tol) * (support + tol));
   const typename V::vec s2 = V::set1(support * support);
-  const typename V::vec one = V::set1(1.0), two = V::set1(2.0), three = V::set1(3.0);
-  const typename V::vec zero = V::set1(0.0), minus6 = V::set1(-6.0), fifteen = V::set1(15.0);
-  const double self = 66.0;  // w(0) = 3^5 − 6·2^5 + 15·1^5
+  const typename V::vec zero = V::set1(0.0);
+  constexpr double self = K::w0;
   const ForwardRow* rows = in.rows;
   const std::size_t nrows = in.row_count;
   const ForwardRow* full_rows = in.full_rows;
   const std::size_t nfull = in.full_row_count;
   const double far = in.far;
 
-  auto poly = [&](typename V::vec q) {  // w(q) without σ, any q >= 0 (masked by the caller)
-    const typename V::vec a = V::sub(three, q);
-    const typename V::vec bb = V::max(V::sub(two, q), zero);
-    const typename V::vec cc = V::max(V::sub(one, q), zero);
-    const typename V::vec a2 = V::mul(a, a), b2 = V::mul(bb, bb), c2 = V::mul(cc, cc);
-    const typename V::vec a5 = V::mul(V::mul(a2, a2), a);
-    const typename V::vec b5 = V::mul(V::mul(b2, b2), bb);
-    const typename V::vec c5 = V::mul(V::mul(c2, c2), cc);
-    return V::fmadd(fifteen, c5, V::fmadd(minus6, b5, a5));
-  };
+  // w(x) without σ, any x >= 0 (masked by the caller).
+  auto poly = [&](typename V::vec x) { return K::template shape_lanes<V>(x); };
   auto kernel = [&](typename V::vec r2) { return poly(V::sqrt(r2)); };
 
   std::vector<double>& buf = *in.scratch;
@@ -336,4 +329,12 @@ void pair_sums_impl(const PairSumInput& in) {
       }
     }
   }
+}
+
+// The kernel `kernel` of Kernels (kernel_registry.hpp) in `dim` dimensions.
+template <class... Ks>
+void pair_sums_of(KernelTypeList<Ks...>, std::size_t kernel, int dim, const PairSumInput& in) {
+  std::size_t k = 0;
+  ((k++ == kernel ? (dim == 2 ? pair_sums_impl<Ks, 2>(in) : pair_sums_impl<Ks, 3>(in)) : void()),
+   ...);
 }

@@ -4,8 +4,8 @@
 // O(N) cell-list neighbour search, each pair once, vectorised (AVX-512 / AVX2+FMA chosen at
 // run time, portable code otherwise; core/src/porosity_pair_sums.*). Adapters (LIGGGHTS fix, OpenFOAM side) call this; it knows
 // neither code. Under MPI an adapter passes its local particles followed by its ghosts; the
-// ghosts must cover the support 3h beyond the sub-domain (LIGGGHTS: comm_modify cutoff >= 3h)
-// for the local sums to equal the serial ones.
+// ghosts must cover the kernel's support (support(): 3h for the quintic) beyond the
+// sub-domain for the local sums to equal the serial ones.
 //
 // Walls: each particle (ghosts included) within the support of a wall, on its particle side,
 // gets an image; particles outside a wall get none. Walls are applied in the order given
@@ -15,6 +15,7 @@
 // slab_normal_axis (a circular wall). Errors name the entry, e.g. "planes[1].normal".
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,9 +49,11 @@ struct CylinderWall {
 };
 
 struct PorosityOptions {
+  std::string kernel = "quintic";  // a name of kernel_registry.hpp (known_kernel_names())
   int dim = 3;                   // 2: quasi-2D slab, 3: 3D bed
   int slab_normal_axis = 2;      // dim = 2 only: axis (0,1,2) across the slab; distances ignore it
-  double h = 0.0;                // smoothing length [m], > 0 (doc/design.md default 2.5 d_p)
+  double h = 0.0;                // smoothing length [m], > 0 (doc/design.md default 2.5 d_p);
+                                 // the same width for every kernel (kernel_wendland.hpp)
   double slab_thickness = 0.0;   // t [m] for dim = 2 (reference case: d_p); 3D uses t = 1
   double porosity_floor = 0.36;  // ε_i clamped to >= floor (random close packing); clamps counted
   std::vector<PlaneWall> planes;        // mirror particles across each
@@ -65,7 +68,8 @@ struct PorosityResult {
 // Buffers of one estimator, reused between calls so that calling every few DEM steps does
 // not reallocate (capacity only grows).
 struct PorosityWorkspace {
-  // Records of dim + 1 doubles per point: working-frame coordinates in units of h, then
+  // Records of dim + 1 doubles per point: working-frame coordinates in units of the kernel's
+  // length unit s (kernel_traits.hpp; h for the quintic), then
   // V_j / t. The data
   // come first, then the wall images.
   RecordBuffer points;
@@ -99,11 +103,14 @@ const char* porosity_simd_name(PorositySimd simd);
 // Not thread-safe: one estimator holds one workspace; use one estimator per thread.
 class KernelPorosityEstimator {
  public:
-  // Validates the options; throws InvalidArgument naming the bad field ("h", "dim",
+  // Validates the options; throws InvalidArgument naming the bad field ("kernel", "h", "dim",
   // "slab_normal_axis", "slab_thickness", "porosity_floor", "planes", "cylinders").
   explicit KernelPorosityEstimator(PorosityOptions options);
   const PorosityOptions& options() const { return options_; }
-  double support() const { return 3.0 * options_.h; }
+  // The kernel's support radius [m] (3h for the quintic): the reach of the sum, of the wall
+  // mirrors and of the ghosts an adapter must pass.
+  double support() const { return support_units_ * scale_; }
+  const char* kernel_name() const;
 
   // S_i = Σ_j W(|r_i − r_j|, h) V_j / t without λ (self term and wall mirrors included).
   // xyz holds 3·n_total doubles (x0,y0,z0,x1,...), diameters n_total values. Particles
@@ -150,8 +157,11 @@ class KernelPorosityEstimator {
                      std::vector<double>& sums) const;
 
   PorosityOptions options_;
+  std::size_t kernel_ = 0;       // index in Kernels (kernel_registry.hpp)
+  double scale_ = 0.0;           // the kernel's length unit s [m]; points are in units of s
+  double support_units_ = 0.0;   // the support in units of s
   int axes_[3] = {0, 1, 2};  // working-frame axis k is input axis axes_[k] (2D: in-plane axes)
-  std::vector<MirrorPlane> mirror_planes_;  // in units of h, as the points
+  std::vector<MirrorPlane> mirror_planes_;  // in units of s, as the points
   std::vector<MirrorCylinder> mirror_cylinders_;
   PorositySimd simd_ = PorositySimd::scalar;  // the one in use (never `automatic`)
   mutable PorosityWorkspace work_;
