@@ -18,6 +18,7 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "pcdd/errors.hpp"
+#include "pcdd/kernel.hpp"
 #include "pcdd/number_text.hpp"
 #include "update.h"
 #include "restart_record.hpp"
@@ -42,9 +43,10 @@ std::string keyword_of(const std::string& field) {
 
 int axis_of(const std::string& word) { return word == "x" ? 0 : word == "y" ? 1 : word == "z" ? 2 : -1; }
 
-// Sensible ranges (doc: "Checks"). h in mean particle diameters of the group: below 1 the
-// support 3h reaches only touching neighbours and epsilon_i jumps with each of them; above 10
-// it averages over clusters (3h = 30 d) and costs ~(3h/d)^dim neighbours per particle; the
+// Sensible ranges (doc: "Checks"). h in mean particle diameters of the group (h means the same
+// width for every kernel, pcdd/kernel_wendland.hpp): below 1 the support (3h for the quintic)
+// reaches only touching neighbours and epsilon_i jumps with each of them; above 10 it averages
+// over clusters (3h = 30 d) and costs ~(3h/d)^dim neighbours per particle; the
 // usual choice is 2.5 d (doc/design.md §1.1). lambda: the kernel integrates to 1, so for a fill
 // that fills its box lambda is 1 within tens of percent (walls without mirrors, thin beds); a
 // factor 10 either way means that the kernel sums and the filling ratio do not describe the
@@ -68,6 +70,8 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
     if (kw == "h") {
       options_.h = in.positive("h");
       h_given = true;
+    } else if (kw == "kernel") {
+      options_.kernel = in.word("kernel");  // checked by the estimator below
     } else if (kw == "every") {
       nevery = static_cast<int>(in.positive_integer("every"));  // range of int: checked
     } else if (kw == "dim") {
@@ -117,7 +121,7 @@ FixPorosityKernel::FixPorosityKernel(LAMMPS* lmp, int narg, char** arg) : Fix(lm
       walls_.push_back(w);
     } else {
       in.fail("unknown keyword '" + kw +
-              "' (known: h, every, dim, normal, thickness, lambda, fill, floor, wall)");
+              "' (known: h, kernel, every, dim, normal, thickness, lambda, fill, floor, wall)");
     }
   }
   if (!h_given) in.fail("keyword 'h' (smoothing length, e.g. 2.5 particle diameters) is required");
@@ -178,18 +182,32 @@ void FixPorosityKernel::pre_neighbor() { lost_.after_exchange(lmp, *this); }
 
 namespace {
 // Layout of the global restart record (doubles). Bump kRestartFormat when it changes.
+// Format 4: format 3's doubles and the kernel (kernel_code) in a checked record of version 4.
 // Format 3: format 2's doubles inside a checked record (restart_record.hpp: magic, version 3,
-// size, checksum), per-atom records {3, ε_i, check}. Formats 1 (λ only, no per-atom record;
-// ends after kEvaluations) and 2 (the same doubles without the record; per-atom {2, ε_i}) of
-// older builds are still read, unchecked.
-constexpr double kRestartFormat = 3.0;
-constexpr std::uint32_t kRestartRecordVersion = 3;
+// size, checksum), per-atom records {3, ε_i, check}; still read (kernel: quintic, the only
+// one then). Formats 1 (λ only, no per-atom record; ends after kEvaluations) and 2 (the same
+// doubles without the record; per-atom {2, ε_i}) of older builds are still read, unchecked.
+constexpr double kRestartFormat = 4.0;
+constexpr std::uint32_t kRestartRecordVersion = 4;
 enum RestartField {
   kFormat, kLambdaKnown, kLambda, kH, kDim, kNormal, kThickness, kClampedTotal, kEvaluations,
   kFormat1Size,
   kValuesCurrent = kFormat1Size, kLastEvalStep, kClampedLast,
+  kFormat3Size,
+  kKernel = kFormat3Size,
   kRestartSize
 };
+
+// The kernel in the restart record: the low 32 bits of the FNV-1a of its name, exact in a
+// double, so that adding or reordering kernels keeps older files readable.
+double kernel_code(const std::string& name) {
+  return static_cast<double>(fnv1a64(name.data(), name.size()) & 0xffffffffu);
+}
+std::string kernel_of_code(double code) {
+  for (std::size_t k = 0; k < pcdd::Kernels::size; ++k)
+    if (kernel_code(pcdd::kernel_name(k)) == code) return pcdd::kernel_name(k);
+  return "a kernel this build does not know (code " + number_text(code, 10) + ")";
+}
 }  // namespace
 
 void FixPorosityKernel::write_restart(FILE* fp) {
@@ -206,6 +224,7 @@ void FixPorosityKernel::write_restart(FILE* fp) {
   list[kValuesCurrent] = values_current_ ? 1.0 : 0.0;
   list[kLastEvalStep] = static_cast<double>(last_eval_step_);  // exact below 2^53 steps
   list[kClampedLast] = static_cast<double>(clamped_last_);
+  list[kKernel] = kernel_code(options_.kernel);
   if (comm->me == 0) write_restart_record(fp, kRestartRecordVersion, list, sizeof(list));
 }
 
@@ -214,9 +233,13 @@ void FixPorosityKernel::write_restart(FILE* fp) {
 void FixPorosityKernel::restart(char* buf) {
   double list[kRestartSize];
   bool format1 = false;
+  list[kKernel] = kernel_code("quintic");  // records before format 4
   if (has_restart_record_header(buf)) {
     try {
-      std::memcpy(list, open_restart_record(buf, kRestartRecordVersion, sizeof(list)), sizeof(list));
+      // A record of format 3 is one double shorter; any other size is checked as format 4.
+      const bool format3 = restart_record_claimed_size(buf) == sizeof(double) * kFormat3Size;
+      const std::size_t size = sizeof(double) * (format3 ? kFormat3Size : kRestartSize);
+      std::memcpy(list, open_restart_record(buf, format3 ? 3 : kRestartRecordVersion, size), size);
     } catch (const RestartRecordError& e) {
       fatal(error, "fix porosity/kernel: the restart file's state of fix " + std::string(id) +
                        " is not usable: " + e.what() + "; nothing of it was read");
@@ -240,6 +263,11 @@ void FixPorosityKernel::restart(char* buf) {
                      "; its lambda belongs to that kernel: use the same settings, or another fix "
                      "ID to calibrate anew");
   };
+  if (list[kKernel] != kernel_code(options_.kernel))
+    fatal(error, "fix porosity/kernel: keyword 'kernel' is " + options_.kernel + " but fix " + id +
+                     " in the restart file had " + kernel_of_code(list[kKernel]) +
+                     "; its lambda belongs to that kernel: use the same settings, or another fix "
+                     "ID to calibrate anew");
   if (std::abs(list[kH] - options_.h) > 1e-12 * options_.h) mismatch("h", list[kH], options_.h);
   if (list[kDim] != options_.dim) mismatch("dim", list[kDim], options_.dim);
   if (options_.dim == 2) {
@@ -277,14 +305,20 @@ void FixPorosityKernel::restart(char* buf) {
 
 double FixPorosityKernel::extend_cut_ghost() {
   // LIGGGHTS' granular communication acquires ghosts within cut/2 + skin/2 of a sub-domain,
-  // where cut = max(neighbour cut-off, this + skin). Returning 6h gives ghosts out to 3h + skin:
-  // the kernel support plus the largest relative motion between two neighbour builds.
+  // where cut = max(neighbour cut-off, this + skin). Returning twice the kernel's support (6h
+  // for the quintic) gives ghosts out to the support + skin: the kernel support plus the
+  // largest relative motion between two neighbour builds.
   // Where no direction has ghosts (one process, no periodic direction) nothing is asked: the
   // cut-off also sizes the neighbour bins' ghost margin, and 6h around a thin slab would make
   // stock LIGGGHTS clear tens of times more bins at every neighbour build (measured,
   // bench/liggghts/README.md).
   if (!ghosts_needed()) return 0.0;
-  return 6.0 * options_.h;
+  return 2.0 * estimator_->support();
+}
+
+// "3h (quintic)": the support in units of h, for messages.
+std::string FixPorosityKernel::support_text() const {
+  return number_text(estimator_->support() / options_.h, 4) + "h (" + options_.kernel + ")";
 }
 
 bool FixPorosityKernel::ghosts_needed() const {
@@ -326,7 +360,7 @@ void FixPorosityKernel::init() {
 }
 
 void FixPorosityKernel::check_ghost_cutoff() const {
-  const double needed = 3.0 * options_.h + neighbor->skin;
+  const double needed = estimator_->support() + neighbor->skin;
   for (int d = 0; d < 3; ++d) {
     if (options_.dim == 2 && d == options_.slab_normal_axis) continue;
     if (comm->procgrid[d] == 1 && !domain->periodicity[d]) continue;  // no ghosts needed
@@ -334,7 +368,8 @@ void FixPorosityKernel::check_ghost_cutoff() const {
                                       : comm->cutghost[d];
     if (width < needed * (1.0 - 1e-12))
       fatal(error, "fix porosity/kernel: ghost atoms reach " + number_text(width, 10) +
-                         " but the kernel support 3h plus the skin needs " + number_text(needed, 10) +
+                         " but the kernel support " + support_text() + " plus the skin needs " +
+                         number_text(needed, 10) +
                          "; set 'communicate single cutoff " + number_text(2.0 * needed - neighbor->skin, 10) + "'");
   }
 }
@@ -510,8 +545,8 @@ void FixPorosityKernel::warn_if_out_of_range() {
                            "range " + number_text(kHMinDiameters, 10) + " to " + number_text(kHMaxDiameters, 10) +
                            " diameters (usual: 2.5): " +
                            (h_in_d < kHMinDiameters
-                                ? "the kernel support 3h reaches only touching neighbours"
-                                : "the kernel averages over clusters and costs (3h/d)^dim "
+                                ? "the kernel support " + support_text() + " reaches only touching neighbours"
+                                : "the kernel averages over clusters and costs (support/d)^dim "
                                   "neighbours per particle") +
                            "; check its units")
                               .c_str());

@@ -1,10 +1,12 @@
 #pragma once
-// fix ID group porosity/kernel h H [every N] [dim 2|3] [normal x|y|z] [thickness T]
+// fix ID group porosity/kernel h H [kernel quintic|wendlandC2|wendlandC4] [every N] [dim 2|3]
+//     [normal x|y|z] [thickness T]
 //     [lambda calibrate|VALUE] [fill PHI] [floor EPS] [wall xplane|yplane|zplane P]
 //     [wall zcylinder R CX CY]
 //
 // Per-particle kernel porosity ε_i of doc/design.md §1.1, computed by pcdd::core's
-// KernelPorosityEstimator from the positions of the local particles and their ghosts.
+// KernelPorosityEstimator from the positions of the local particles and their ghosts, with
+// the smoothing kernel named by 'kernel' (default quintic; pcdd/kernel_registry.hpp).
 // Per-atom vector f_ID (dump custom, other fixes); global vector f_ID[1] = λ,
 // f_ID[2] = clamps at the last evaluation, f_ID[3] = clamps in total.
 // When: ε_i is evaluated with the current positions in pre_force of every step whose number is
@@ -21,6 +23,7 @@
 // particle), particles lost by LIGGGHTS (particle_state_checks.hpp).
 // Doc: liggghts-plugin/doc/fix_porosity_kernel.txt
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fix.h"
@@ -67,7 +70,8 @@ class FixPorosityKernel : public LAMMPS_NS::Fix {
   void evaluate();
   void store_porosity(std::size_t n_eval, bool gathered);
   void check_ghost_cutoff() const;
-  bool ghosts_needed() const;  // some direction has ghost atoms (MPI neighbours, periodicity)
+  bool ghosts_needed() const;
+  std::string support_text() const;  // "3h (quintic)"  // some direction has ghost atoms (MPI neighbours, periodicity)
   double filling_ratio_from_box() const;
   void warn_if_out_of_range();  // h vs the mean diameter, λ; once, at the first evaluation with particles
   PorosityOptions options_;

@@ -29,6 +29,7 @@ kernelPorosity::kernelPorosity
             << coeffs.name() << " for 'porosity kernel'" << exit(FatalIOError);
     }
     opt.h = coeffs.get<scalar>("h");
+    opt.kernel = coeffs.lookupOrDefault<word>("kernel", word(opt.kernel));
     opt.porosity_floor =
         coeffs.lookupOrDefault<scalar>("porosityFloor", opt.porosity_floor);
 
@@ -130,7 +131,7 @@ kernelPorosity::kernelPorosity
             << "kernel porosity settings in " << coeffs.name() << ": " << e.what()
             << exit(FatalIOError);
     }
-    Info<< "pcddFoam: kernel porosity, h = " << opt.h << " m, "
+    Info<< "pcddFoam: kernel porosity, " << opt.kernel.c_str() << " kernel, h = " << opt.h << " m, "
         << opt.planes.size() << " mirror planes"
         << (calibrate_ ? ", lambda calibrated to the filling ratio" : "") << endl;
 }

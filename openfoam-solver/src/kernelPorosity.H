@@ -7,6 +7,7 @@
   planar wall patch of the mesh (type wall). Settings, in the drag law's
   <name>Coeffs dictionary next to 'porosity kernel':
       h             135e-6;   // smoothing length [m] (doc/design.md default 2.5 d_p)
+      kernel        quintic;  // optional: quintic (default), wendlandC2, wendlandC4
       lambda        1;        // explicit λ, or
       fillingRatio  0.49;     // ε_ts: λ calibrated so that mean(1 − ε_i) = ε_ts
       porosityFloor 0.36;     // optional clamp (default: core's)

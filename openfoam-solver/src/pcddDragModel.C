@@ -38,7 +38,7 @@ dragModel::dragModel(const dictionary& dict)
         // porosity here, the kernel's entries read by kernelPorosity.
         checkKnownEntries
         (
-            coeffs, wordList({"porosity", "h", "lambda", "fillingRatio", "porosityFloor"})
+            coeffs, wordList({"porosity", "h", "kernel", "lambda", "fillingRatio", "porosityFloor"})
         );
     }
     const word porosity = coeffs.lookupOrDefault<word>("porosity", "cell");

@@ -65,7 +65,8 @@ pcdd::PorosityOptions options_3d() {
 // An independent O(N²) reference written here from doc/design.md §1.1: every pair, plus the image
 // of every particle across at most one wall, with the image formulas written out again.
 std::vector<double> reference_sums(const pcdd::PorosityOptions& o, const Particles& p) {
-  const pcdd::QuinticKernel k(o.dim, o.h);
+  const pcdd::SmoothingKernel k(o.kernel, o.dim, o.h);
+  const double reach = k.support();
   const double t = o.dim == 2 ? o.slab_thickness : 1.0;
   auto project = [&](Eigen::Vector3d x) {
     if (o.dim == 2) x[o.slab_normal_axis] = 0.0;
@@ -82,7 +83,7 @@ std::vector<double> reference_sums(const pcdd::PorosityOptions& o, const Particl
     for (const pcdd::PlaneWall& w : o.planes) {
       const Eigen::Vector3d nn = project(w.normal).normalized();
       const double delta = (pts[j] - project(w.point)).dot(nn);
-      if (delta >= 0 && delta < 3 * o.h) {
+      if (delta >= 0 && delta < reach) {
         pts.push_back(pts[j] - 2 * delta * nn);
         vol.push_back(vol[j]);
       }
@@ -92,7 +93,7 @@ std::vector<double> reference_sums(const pcdd::PorosityOptions& o, const Particl
       const Eigen::Vector3d rel = pts[j] - c.axis_point;
       const Eigen::Vector3d radial = rel - rel.dot(ax) * ax;
       const double rho = radial.norm();
-      if (c.radius - rho >= 0 && c.radius - rho < 3 * o.h) {
+      if (c.radius - rho >= 0 && c.radius - rho < reach) {
         pts.push_back(c.axis_point + rel.dot(ax) * ax + (2 * c.radius - rho) / rho * radial);
         vol.push_back(vol[j] * (2 * c.radius - rho) / rho);  // polar Jacobian of the image
       }
@@ -428,6 +429,94 @@ TEST(PorosityEstimator, SelfTermIsCounted) {
   const double v = kPi * kD * kD * kD / 6.0;
   EXPECT_NEAR(s2[0], pcdd::QuinticKernel(2, 2.5 * kD).value(0.0) * v / kD, 1e-14 * s2[0]);
   EXPECT_NEAR(s3[0], pcdd::QuinticKernel(3, 2.5 * kD).value(0.0) * v, 1e-14 * s3[0]);
+}
+
+// Every registered kernel (pcdd/kernel_registry.hpp) through the same sums: on every
+// instruction set, with walls (plane, cylinder) and ghosts, equal to the independent reference
+// and the O(N²) sum; the scalar pair sum equals the vectorised ones to rounding; no
+// floating-point exception; the self term is the kernel's W(0).
+TEST(PorosityEstimator, EveryKernelOnEveryInstructionSetEqualsIndependentReference) {
+  for (std::size_t kernel = 0; kernel < pcdd::Kernels::size; ++kernel) {
+    const std::string name = pcdd::kernel_name(kernel);
+    std::vector<Scene> scenes;
+    {
+      pcdd::PorosityOptions o = options_2d();
+      o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.2, 0)});
+      scenes.push_back({"2D random, one wall", o, random_box(2500, 60 * kD, 40 * kD, kD, 21)});
+    }
+    {
+      pcdd::PorosityOptions o = options_3d();
+      o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+      scenes.push_back({"3D random, one wall", o, random_box(2500, 25 * kD, 20 * kD, 30 * kD, 22)});
+    }
+    {
+      // Pipe of radius 16 d along z through (16 d, 16 d): >= 2 supports for every kernel.
+      pcdd::PorosityOptions o = options_3d();
+      o.cylinders.push_back({Eigen::Vector3d(16 * kD, 16 * kD, 0), Eigen::Vector3d(0, 0, 1), 16 * kD});
+      Particles in;
+      const Particles all = random_box(4000, 32 * kD, 32 * kD, 20 * kD, 25);
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (std::hypot(all.xyz[3 * i] - 16 * kD, all.xyz[3 * i + 1] - 16 * kD) < 16 * kD) {
+          in.xyz.insert(in.xyz.end(), all.xyz.begin() + 3 * i, all.xyz.begin() + 3 * i + 3);
+          in.d.push_back(all.d[i]);
+        }
+      scenes.push_back({"3D pipe", o, in});
+    }
+    scenes.push_back({"2D dense cluster", options_2d(), random_box(600, 4 * kD, 4 * kD, kD, 23)});
+    scenes.push_back({"3D dense cluster", options_3d(), random_box(600, 4 * kD, 4 * kD, 4 * kD, 24)});
+    for (Scene& sc : scenes) sc.options.kernel = name;
+    std::vector<std::vector<double>> scalar(scenes.size());
+    const int tried = for_each_available_instruction_set([&](pcdd::PorositySimd simd) {
+      for (std::size_t k = 0; k < scenes.size(); ++k) {
+        const Scene& sc = scenes[k];
+        SCOPED_TRACE(name + ", " + pcdd::porosity_simd_name(simd) + ", " + sc.name);
+        pcdd::KernelPorosityEstimator est(sc.options);
+        EXPECT_EQ(std::string(est.kernel_name()), name);
+        est.set_instruction_set(simd);
+        std::vector<double> fast, ghosts, brute;
+        std::feclearexcept(FE_ALL_EXCEPT);
+        est.solid_sums(sc.particles.xyz.data(), sc.particles.d.data(), sc.particles.size(),
+                       sc.particles.size(), fast);
+        EXPECT_FALSE(std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO));
+        expect_relative_equal(fast, reference_sums(sc.options, sc.particles), 1e-12);
+        if (simd == pcdd::PorositySimd::scalar) scalar[k] = fast;
+        else expect_relative_equal(fast, scalar[k], 1e-12);
+        // The last 40 % only contribute (ghosts).
+        const std::size_t n_eval = sc.particles.size() * 6 / 10;
+        est.solid_sums(sc.particles.xyz.data(), sc.particles.d.data(), n_eval, sc.particles.size(),
+                       ghosts);
+        est.solid_sums_brute_force(sc.particles.xyz.data(), sc.particles.d.data(), n_eval,
+                                   sc.particles.size(), brute);
+        expect_relative_equal(ghosts, brute, 1e-12);
+      }
+    });
+    EXPECT_GE(tried, 1);
+    // A lone particle: S = W(0) V / t, W(0) = σ w(0) of the kernel.
+    const double xyz[3] = {1.0, 2.0, 3.0}, d[1] = {kD};
+    for (int dim : {2, 3}) {
+      pcdd::PorosityOptions o = dim == 2 ? options_2d() : options_3d();
+      o.kernel = name;
+      std::vector<double> s;
+      pcdd::KernelPorosityEstimator(o).solid_sums(xyz, d, 1, 1, s);
+      const double v = kPi * kD * kD * kD / 6.0 / (dim == 2 ? kD : 1.0);
+      EXPECT_NEAR(s[0], pcdd::SmoothingKernel(name, dim, o.h).value(0.0) * v, 1e-14 * s[0]) << name;
+      EXPECT_DOUBLE_EQ(pcdd::KernelPorosityEstimator(o).support(),
+                       pcdd::SmoothingKernel(name, dim, o.h).support());
+    }
+  }
+}
+
+TEST(PorosityEstimator, UnknownKernelIsRefusedNamingTheKnownOnes) {
+  pcdd::PorosityOptions o = options_3d();
+  o.kernel = "cubic";
+  try {
+    pcdd::KernelPorosityEstimator est(o);
+    ADD_FAILURE() << "no exception";
+  } catch (const pcdd::InvalidArgument& e) {
+    EXPECT_EQ(e.argument(), "kernel");
+    EXPECT_NE(std::string(e.what()).find("'cubic' (known: quintic, wendlandC2"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PorosityEstimator, EmptySetAndOnlyGhosts) {
