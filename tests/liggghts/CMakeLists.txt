@@ -56,6 +56,15 @@ pcdd_liggghts_test(porosity_mpi_np2_equals_np1
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py mpi ${_pcdd} ${_inputs}
   ${_work}/porosity_mpi)
 set_tests_properties(liggghts.porosity_mpi_np2_equals_np1 PROPERTIES PROCESSORS 2)
+# The same with another kernel (keyword 'kernel'): the plugin's sums are the core's, and the
+# ghosts reach Wendland C4's support 3.017h (the cut-offs ask the estimator, not 3h).
+pcdd_liggghts_test(porosity_wendlandC2_equals_core
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py core ${_pcdd} ${_inputs}
+  ${_work}/porosity_core_wendlandC2 $<TARGET_FILE:pcdd_porosity_checker> wendlandC2)
+pcdd_liggghts_test(porosity_mpi_np2_equals_np1_wendlandC4
+  ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity.py mpi ${_pcdd} ${_inputs}
+  ${_work}/porosity_mpi_wendlandC4 wendlandC4)
+set_tests_properties(liggghts.porosity_mpi_np2_equals_np1_wendlandC4 PROPERTIES PROCESSORS 2)
 # A calibrated lambda survives write_restart / read_restart; epsilon_i bitwise as continuing.
 pcdd_liggghts_test(porosity_restart_keeps_lambda
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_porosity_restart.py ${_pcdd} ${_inputs}

@@ -53,6 +53,8 @@ pcdd_bad_input(porosity.h_no_value "${_por} ${_ok2d} h" "keyword 'h' needs a val
 pcdd_bad_input(porosity.h_not_a_number "${_por} ${_ok2d} h wide" "keyword 'h' expects a number")
 pcdd_bad_input(porosity.h_negative "${_por} ${_ok2d} h -1.35e-4" "keyword 'h' must be positive")
 pcdd_bad_input(porosity.h_misspelled "${_por} ${_ok2d} smoothing 1.35e-4" "unknown keyword 'smoothing'")
+pcdd_bad_input(porosity.kernel_unknown "${_por} h 1.35e-4 ${_ok2d} kernel cubic" "keyword 'kernel': kernel: unknown kernel 'cubic' (known: quintic, wendlandC2, wendlandC4)")
+pcdd_bad_input(porosity.kernel_no_value "${_por} h 1.35e-4 ${_ok2d} kernel" "keyword 'kernel' needs a value")
 pcdd_bad_input(porosity.every_zero "${_por} h 1.35e-4 ${_ok2d} every 0" "keyword 'every' must be a positive integer")
 pcdd_bad_input(porosity.every_not_an_integer "${_por} h 1.35e-4 ${_ok2d} every 2.5" "keyword 'every' expects an integer")
 pcdd_bad_input(porosity.every_no_value "${_por} h 1.35e-4 ${_ok2d} every" "keyword 'every' needs a value")

@@ -8,17 +8,19 @@
         2D: 1 - (pi d^3/6) / (a^2 t),  t = d       3D: 1 - (pi d^3/6) / a^3
       to 1e-4 relative in the solid fraction (the lattice sum of the quintic kernel at h = 2.5 d
       differs from its integral by ~1e-6 here).
-  core   EXE INPUTS WORKDIR CHECKER
+  core   EXE INPUTS WORKDIR CHECKER [KERNEL]
       a riser-sized random bed (8230 particles, 2.5 mm x 40 mm slab, walls at x = 0 and 2.5 mm),
       lambda calibrated by the plugin: lambda and every epsilon_i must equal pcdd::core's
-      estimator on the dumped positions (porosity_checker) to 1e-12.
+      estimator on the dumped positions (porosity_checker) to 1e-12; with KERNEL, the fix's
+      keyword 'kernel KERNEL' and the estimator's kernel.
   core_group  EXE INPUTS WORKDIR CHECKER
       the same bed with the fix on a group (atoms with id <= 5000, lambda 1): the group's
       epsilon_i must equal pcdd::core's estimator on the group's positions alone to 1e-12 (the
       other atoms neither evaluated nor counted; the fix gathers the group, where for group
       all it reads LIGGGHTS' arrays in place).
-  mpi    EXE INPUTS WORKDIR
-      the same bed under mpirun -np 2 and with one process: same lambda and epsilon_i to 1e-10."""
+  mpi    EXE INPUTS WORKDIR [KERNEL]
+      the same bed under mpirun -np 2 and with one process: same lambda and epsilon_i to 1e-10
+      (the ghosts reach the kernel's own support: KERNEL wendlandC4 has 3.017h)."""
 import math
 import os
 import subprocess
@@ -102,11 +104,14 @@ def main():
         print("PASS")
     elif mode == "core":
         checker = sys.argv[5]
-        rows, lam = run_bed(exe, inputs, workdir, 1, BED_PORO)
+        kernel = sys.argv[6:7]
+        poro = BED_PORO + "".join(f" kernel {k}" for k in kernel)
+        rows, lam = run_bed(exe, inputs, workdir, 1, poro)
         proc = subprocess.run([checker, os.path.join(workdir, "eps.dump"), "--dim", "2", "--normal", "2",
                                "--h", repr(H), "--thickness", repr(D), "--fill", repr(BED_FILL),
                                "--lambda-plugin", repr(lam), "--plane", "0", "0.0", "1",
-                               "--plane", "0", repr(RISER["width"]), "-1", "--tol", "1e-12"],
+                               "--plane", "0", repr(RISER["width"]), "-1", "--tol", "1e-12"]
+                              + [a for k in kernel for a in ("--kernel", k)],
                               stdout=subprocess.PIPE, text=True)
         print(proc.stdout)
         sys.exit(proc.returncode)
@@ -125,8 +130,9 @@ def main():
         print(proc.stdout)
         sys.exit(proc.returncode)
     elif mode == "mpi":
-        one, lam1 = run_bed(exe, inputs, os.path.join(workdir, "np1"), 1, BED_PORO)
-        two, lam2 = run_bed(exe, inputs, os.path.join(workdir, "np2"), 2, BED_PORO)
+        poro = BED_PORO + "".join(f" kernel {k}" for k in sys.argv[5:6])
+        one, lam1 = run_bed(exe, inputs, os.path.join(workdir, "np1"), 1, poro)
+        two, lam2 = run_bed(exe, inputs, os.path.join(workdir, "np2"), 2, poro)
         if sorted(one) != sorted(two) or len(one) != RISER["n"]:
             lr.fail("the two runs dumped different particle sets")
         worst = max(abs(one[i][4] - two[i][4]) / one[i][4] for i in one)

@@ -12,8 +12,9 @@
 3. "control": the same restart with another fix ID, which starts without restart state and
    calibrates on the step-400 configuration: its lambda must differ from the restored one
    (otherwise the check above could not tell restoring from recalibrating).
-4. "mismatch": the same restart and fix ID with another h: LIGGGHTS must stop with an ERROR
-   naming keyword 'h' (a lambda belongs to the kernel it was calibrated with).
+4. "mismatch": the same restart and fix ID with another h, or another kernel (wendlandC2):
+   LIGGGHTS must stop with an ERROR naming keyword 'h' or 'kernel' (a lambda belongs to the
+   kernel it was calibrated with).
 5. "off-step": the first run continued to step 404 (not a multiple of every = 8) and written
    there; its ε_i at 404 are the step-400 evaluation's. read_restart + run 0 at step 404 must
    give those bitwise (per-atom restart, no evaluation off the evaluation steps), although the
@@ -114,6 +115,17 @@ def main():
           + (errors[0] if errors else "no ERROR line"))
     if rc == 0 or not errors or "keyword 'h'" not in errors[0]:
         lr.fail("a restart with another h was not refused with an ERROR naming keyword 'h'")
+    rc, out = lr.run(exe, os.path.join(inputs, "in.porosity_restart_second"),
+                     os.path.join(workdir, "mismatch_kernel"), check=False,
+                     variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
+                                    dumpfile="eps.dump", fixid="eps", h=H, kernel="wendlandC2",
+                                    settings=settings))
+    errors = [l for l in out.splitlines() if l.startswith("ERROR")]
+    print("restart with kernel wendlandC2 instead of quintic: exit status " + str(rc) + "; "
+          + (errors[0] if errors else "no ERROR line"))
+    if rc == 0 or not errors or "keyword 'kernel' is wendlandC2" not in errors[0] \
+            or "had quintic" not in errors[0]:
+        lr.fail("a restart with another kernel was not refused with an ERROR naming keyword 'kernel'")
     check_off_step(exe, inputs, workdir, data, settings, ref)
     print("PASS")
 

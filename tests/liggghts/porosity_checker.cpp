@@ -3,7 +3,8 @@
 // written by fix porosity/kernel (which evaluated local particles plus MPI/periodic ghosts).
 //
 // usage: porosity_checker DUMP --dim D [--normal AXIS] --h H [--thickness T] [--floor F]
-//          [--plane AXIS POS SIGN]... [--lambda L | --fill PHI --lambda-plugin L] --tol TOL
+//          [--plane AXIS POS SIGN]... [--lambda L | --fill PHI --lambda-plugin L] [--kernel NAME]
+//          --tol TOL
 // Periodic images are not reproduced here: use it on boxes whose kernel support does not cross
 // a periodic boundary (walls or free boundaries).
 #include <cmath>
@@ -64,6 +65,10 @@ int main(int argc, char** argv) {
       else if (a == "--fill") fill = next();
       else if (a == "--lambda-plugin") lambda_plugin = next();
       else if (a == "--tol") tol = next();
+      else if (a == "--kernel") {
+        if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+        opt.kernel = argv[++i];
+      }
       else if (a == "--plane") {
         const int axis = static_cast<int>(next());
         const double pos = next(), sign = next();

@@ -80,8 +80,8 @@ def main():
 
     cases = [
         ("intact", blob, None),
-        ("payload byte", flipped(at + 24 + 8 * 2 + 3), ["fix porosity/kernel: the restart file's state of fix eps is not usable: the checksum of its 96 bytes is"]),
-        ("size field", flipped(at + 8, 0x10), ["fix porosity/kernel: the restart file's state of fix eps is not usable: its record claims 112 bytes of data, version 3 has 96"]),
+        ("payload byte", flipped(at + 24 + 8 * 2 + 3), ["fix porosity/kernel: the restart file's state of fix eps is not usable: the checksum of its 104 bytes is"]),
+        ("size field", flipped(at + 8, 0x10), ["fix porosity/kernel: the restart file's state of fix eps is not usable: its record claims 120 bytes of data, version 4 has 104"]),
         ("magic", flipped(at + 1), ["fix porosity/kernel: the restart file's state of fix eps is not usable: it has neither the checked record"]),
         ("epsilon_i byte", flipped(eps_at), [f"fix porosity/kernel: the restart file's per-atom value of fix eps for atom {eps_tag}", "fails its check"]),
         ("cut", blob[:-4], None),  # filled in below: ours or LIGGGHTS' ERROR
