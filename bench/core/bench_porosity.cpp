@@ -1,6 +1,7 @@
 // Kernel porosity estimator (doc/design.md §1.1): cost per particle of the cell-list sum for 2D slabs
 // and 3D beds of N uniformly random particles (overlaps allowed: random sequential addition
-// cannot reach a solid fraction of 0.5), against the brute-force O(N²) sum at N = 1e4.
+// cannot reach a solid fraction of 0.5), against the brute-force O(N²) sum at N = 1e4; and
+// the same sums with each registered kernel (BM_KernelChoice).
 // Figures and the command are in bench/core/README.md.
 #include <benchmark/benchmark.h>
 
@@ -13,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "pcdd/kernel.hpp"
 #include "pcdd/porosity_estimator.hpp"
 #include "pcdd/random_fill.hpp"
 
@@ -200,6 +202,59 @@ void BM_RiserFill(benchmark::State& state) {
   state.counters["clamped"] = static_cast<double>(r.clamped);
 }
 
+// The same sums with each registered kernel (pcdd/kernel_registry.hpp) at the same h:
+// case 0 = the riser fill with side walls (as BM_RiserFill), 1 = 2D slab φ = 0.5, 2 = 3D
+// φ = 0.1, 3 = 3D φ = 0.5 (N = 1e4 each, as BM_CellList). Counters: the kernel's support in h
+// and the mean number of particles within it per particle (itself included, wall images not).
+void BM_KernelChoice(benchmark::State& state) {
+  const std::size_t kernel = static_cast<std::size_t>(state.range(0));
+  const int which = static_cast<int>(state.range(1));
+  Case c;
+  if (which == 0) {
+    const std::size_t n = 8230;
+    const double w = 2.5e-3, hgt = 40e-3;
+    const pcdd::Fill f = pcdd::random_sequential_addition_2d(n, kD, w, hgt, 2024);
+    c.xyz = f.xyz;
+    c.d = f.d;
+    c.options.dim = 2;
+    c.options.h = 2.5 * kD;
+    c.options.slab_thickness = kD;
+    c.options.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+    c.options.planes.push_back({Eigen::Vector3d(w, 0, 0), Eigen::Vector3d(-1, 0, 0)});
+  } else {
+    c = make_case(which == 1 ? 2 : 3, 10000, which == 2 ? 0.1 : 0.5);
+  }
+  c.options.kernel = pcdd::kernel_name(kernel);
+  pcdd::KernelPorosityEstimator est(c.options);
+  choose_instruction_set(est);
+  const std::size_t n = c.d.size();
+  std::vector<double> sums;
+  est.solid_sums(c.xyz.data(), c.d.data(), n, n, sums);
+  for (auto _ : state) {
+    est.solid_sums(c.xyz.data(), c.d.data(), n, n, sums);
+    benchmark::DoNotOptimize(sums.data());
+  }
+  set_counters(state, n);
+  state.SetLabel(est.kernel_name());
+  state.counters["support_in_h"] = est.support() / c.options.h;
+  // Neighbours within the support (brute force over the real particles, once, untimed).
+  double pairs = 0.0;
+  const double s2 = est.support() * est.support();
+  const int dim = c.options.dim;
+  for (std::size_t i = 0; i < n; i += 10)
+    for (std::size_t j = 0; j < n; ++j) {
+      double r2 = 0.0;
+      for (int a = 0; a < dim; ++a) r2 += (c.xyz[3 * i + a] - c.xyz[3 * j + a]) * (c.xyz[3 * i + a] - c.xyz[3 * j + a]);
+      pairs += r2 < s2 ? 1.0 : 0.0;
+    }
+  state.counters["neighbours"] = pairs / static_cast<double>((n + 9) / 10);
+}
+
+void kernel_choice_args(benchmark::internal::Benchmark* b) {
+  for (int which = 0; which < 4; ++which)
+    for (std::size_t k = 0; k < pcdd::Kernels::size; ++k) b->Args({static_cast<long>(k), which});
+}
+
 void cell_list_args(benchmark::internal::Benchmark* b) {
   for (int dim : {2, 3})
     for (int phi : {10, 50})
@@ -223,6 +278,11 @@ BENCHMARK(BM_RiserFill)
     ->Args({1, 0})
     ->Args({0, 1})
     ->ArgNames({"mirror_bottom_top", "liggghts_order"})
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_KernelChoice)
+    ->Apply(kernel_choice_args)
+    ->ArgNames({"kernel", "case"})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
