@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "pcdd/constants.hpp"
 #include "pcdd/errors.hpp"
@@ -39,11 +40,16 @@ double moment(const pcdd::SmoothingKernel& k, int dim, int n, int pieces) {
   return total;
 }
 
-const char* const kAll[] = {"quintic", "wendlandC2", "wendlandC4"};
+// Every registered kernel: a new one is checked by these tests without being named here.
+std::vector<std::string> all_kernels() {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < pcdd::Kernels::size; ++k) names.push_back(pcdd::kernel_name(k));
+  return names;
+}
 
 TEST(Kernels, EveryKernelIntegratesToOneIn2DAnd3D) {
-  EXPECT_EQ(pcdd::Kernels::size, 3u);
-  for (const char* name : kAll)
+  EXPECT_GE(pcdd::Kernels::size, 3u);
+  for (const std::string& name : all_kernels())
     for (int dim : {2, 3})
       for (double h : {1.0, 0.135e-3, 7.3}) {
         const pcdd::SmoothingKernel k(name, dim, h);
@@ -60,7 +66,7 @@ TEST(Kernels, EveryKernelHasTheQuinticsWidthAtTheSameH) {
     const double quintic = moment(pcdd::SmoothingKernel("quintic", dim, h), dim, 2, 96);
     // The quintic's own by hand: ⟨q²⟩ = 2771/2868 (2D), 7/5 (3D).
     EXPECT_NEAR(quintic, (dim == 2 ? 2771.0 / 2868.0 : 1.4) * h * h, 1e-13);
-    for (const char* name : kAll)
+    for (const std::string& name : all_kernels())
       EXPECT_NEAR(moment(pcdd::SmoothingKernel(name, dim, h), dim, 2, 96), quintic, 1e-13 * h * h)
           << name << " dim " << dim;
   }
@@ -100,9 +106,6 @@ TEST(Kernels, WendlandCentralValuesSupportsAndValuesMatchTheFormulas) {
   EXPECT_EQ(b2.value(1.5 * c4_2), 0.0);
   EXPECT_EQ(a2.gradient(c2_2), 0.0);
   EXPECT_EQ(b3.gradient(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(pcdd::WendlandC2Traits::w0, pcdd::WendlandC2Traits::shape(0.0));
-  EXPECT_DOUBLE_EQ(pcdd::WendlandC4Traits::w0, pcdd::WendlandC4Traits::shape(0.0));
-  EXPECT_DOUBLE_EQ(pcdd::QuinticTraits::w0, pcdd::QuinticTraits::shape(0.0));
 }
 
 TEST(Kernels, WendlandGradientsAreTheAnalyticDerivatives) {
@@ -155,22 +158,27 @@ void expect_lanes_equal_shape() {
   }
 }
 
-TEST(Kernels, VectorisedShapeEqualsTheScalarOne) {
-  expect_lanes_equal_shape<pcdd::QuinticTraits>();
-  expect_lanes_equal_shape<pcdd::WendlandC2Traits>();
-  expect_lanes_equal_shape<pcdd::WendlandC4Traits>();
+TEST(Kernels, EveryVectorisedShapeEqualsTheScalarOneAndW0IsTheShapeAtZero) {
+  for (std::size_t k = 0; k < pcdd::Kernels::size; ++k)
+    pcdd::with_kernel(k, [](auto tag) {
+      using K = typename decltype(tag)::type;
+      expect_lanes_equal_shape<K>();
+      EXPECT_EQ(K::w0, K::shape(0.0)) << K::name;
+      EXPECT_EQ(K::shape(K::support), 0.0) << K::name;
+      EXPECT_EQ(K::shape_derivative(K::support), 0.0) << K::name;
+    });
 }
 
 TEST(Kernels, ChosenByNameUnknownNamesListTheKnownOnes) {
   EXPECT_EQ(pcdd::kernel_index("quintic"), 0u);
   EXPECT_EQ(std::string(pcdd::kernel_name(pcdd::kernel_index("wendlandC2"))), "wendlandC2");
-  EXPECT_EQ(pcdd::known_kernel_names(), "quintic, wendlandC2, wendlandC4");
+  EXPECT_EQ(pcdd::known_kernel_names().rfind("quintic, wendlandC2, wendlandC4", 0), 0u);
   try {
     pcdd::kernel_index("Wendland");
     ADD_FAILURE() << "no exception";
   } catch (const pcdd::InvalidArgument& e) {
     EXPECT_EQ(e.argument(), "kernel");
-    EXPECT_NE(std::string(e.what()).find("unknown kernel 'Wendland' (known: quintic, wendlandC2, wendlandC4)"),
+    EXPECT_NE(std::string(e.what()).find("unknown kernel 'Wendland' (known: " + pcdd::known_kernel_names() + ")"),
               std::string::npos)
         << e.what();
   }
