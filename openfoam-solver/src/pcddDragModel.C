@@ -38,7 +38,7 @@ dragModel::dragModel(const dictionary& dict)
     {
         // porosity here, the kernel's entries read by kernelPorosity, the law's own
         // coefficients below.
-        wordList known({"porosity", "h", "lambda", "fillingRatio", "porosityFloor"});
+        wordList known({"porosity", "h", "kernel", "lambda", "fillingRatio", "porosityFloor"});
         for (const auto& c : *declared) known.append(word(c.name));
         checkKnownEntries(coeffs, known);
     }
