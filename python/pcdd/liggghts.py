@@ -27,22 +27,29 @@ class ThermoBlock(NamedTuple):
 
 
 def thermo_blocks(path):
-    """Every thermo table of a LIGGGHTS log, in order. A table starts at the header line
+    """Every thermo table of a LIGGGHTS log file, in order. A table starts at the header line
     ("Step ...") and ends at "Loop time" (or at the end of a log cut short); its rows are the
     lines in between that start with an integer step and have one number per column (warnings
     and other output printed during the run are not rows)."""
-    blocks, current = [], None
     with open(path, errors="replace") as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                current = ThermoBlock(words, [])
-                blocks.append(current)
-            elif current is not None and line.startswith("Loop time"):
-                current = None
-            elif (current is not None and words and _STEP.fullmatch(words[0])
-                  and len(words) == len(current.header) and _numbers(words)):
-                current.lines.append(line.rstrip("\n"))
+        return thermo_blocks_in(f)
+
+
+def thermo_blocks_in(lines):
+    """thermo_blocks of a log given as text (e.g. the screen output of a run) or as lines."""
+    if isinstance(lines, str):
+        lines = lines.splitlines()
+    blocks, current = [], None
+    for line in lines:
+        words = line.split()
+        if words[:1] == ["Step"]:
+            current = ThermoBlock(words, [])
+            blocks.append(current)
+        elif current is not None and line.startswith("Loop time"):
+            current = None
+        elif (current is not None and words and _STEP.fullmatch(words[0])
+              and len(words) == len(current.header) and _numbers(words)):
+            current.lines.append(line.rstrip("\n"))
     return blocks
 
 

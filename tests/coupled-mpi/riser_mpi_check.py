@@ -28,8 +28,11 @@ import shutil
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, edit, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import edit, fail  # noqa: E402
+from pcdd.liggghts import thermo_blocks  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
 
 TUTORIAL, MAKE, WORK, FOAM, LMP = sys.argv[1:6]
 SCHEME = sys.argv[6] if len(sys.argv) > 6 else "sequential"
@@ -140,23 +143,13 @@ def coupled_run(case, nprocs):
 
 def thermo_rows(case):
     """step time atoms ke epsmean vymean removed fed waiting in+waiting mass_removed imp_x imp_y"""
-    rows = []
-    for line in open(os.path.join(case, "log.liggghts")):
-        w = line.split()
-        if len(w) == 13:
-            try:
-                rows.append([float(v) for v in w])
-            except ValueError:
-                pass
-    return rows
+    return [[float(v) for v in line.split()]
+            for b in thermo_blocks(os.path.join(case, "log.liggghts")) if len(b.header) == 13
+            for line in b.lines]
 
 
 def momentum_rows(case):
-    rows = []
-    for line in open(os.path.join(case, "postProcessing", "pcddFoam", "momentumExchange.dat")):
-        if line.strip() and not line.startswith("#"):
-            rows.append([float(v) for v in line.split()])
-    return rows
+    return read_table(os.path.join(case, "postProcessing", "pcddFoam", "momentumExchange.dat"))
 
 
 def check_run(name, case, nprocs):

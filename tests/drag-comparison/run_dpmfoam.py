@@ -31,11 +31,13 @@ Writes WORKDIR/dpmfoam_results.json."""
 import json
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.foam import cloud_field, positions, read_field, time_dirs  # noqa: E402
 
 REPO, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 os.makedirs(WORK, exist_ok=True)
@@ -98,45 +100,9 @@ def project_beta(rows):
     return [float(x) for x in out.stdout.split()]
 
 
-# --- OpenFOAM ascii readers
-def read_list(path):
-    """The entries of an ascii OpenFOAM list file (internalField or lagrangian field)."""
-    s = open(path).read()
-    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|[-+0-9.eE]+)", s)
-    if m:
-        return ("uniform", m.group(1))
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", s)
-    if m:
-        body = s[m.end():]
-    else:  # lagrangian: N ( ... ), possibly on one line "1((x y z))", or all equal "N{v}"
-        tail = s[s.find("}") + 1:]
-        m = re.search(r"\n(\d+)\s*\{([^}]*)\}", tail)
-        if m:
-            v = m.group(2).strip()
-            val = tuple(float(x) for x in v.strip("()").split()) if v.startswith("(") else float(v)
-            return [val] * int(m.group(1))
-        m = re.search(r"\n(\d+)\s*\(", tail)
-        body = tail[m.end():]
-    n = int(m.group(1))
-    if body.lstrip().startswith("("):
-        vecs = re.findall(r"\(([^()]*)\)", body)[:n]
-        return [tuple(float(x) for x in v.split()) for v in vecs]
-    return [float(x) for x in body.split(")")[0].split()[:n]]
-
-
-def read_positions(path):
-    """[(x, y, z), cell] of an ESI 'positions' file."""
-    s = open(path).read()
-    return [((float(a), float(b), float(c)), int(cell)) for a, b, c, cell in
-            re.findall(r"\(\s*([-+0-9.eE]+)\s+([-+0-9.eE]+)\s+([-+0-9.eE]+)\s*\)\s+(\d+)",
-                       s[s.find("}") + 1:])]
-
-
 def field_at(field, cell):
-    if isinstance(field, tuple):    # uniform
-        v = field[1]
-        return tuple(float(x) for x in v.strip("()").split()) if v.startswith("(") else float(v)
-    return field[cell]
+    """The value of a read_field result in one cell."""
+    return field.values[0] if field.uniform else field.values[cell]
 
 
 def run_case(name, model, tag):
@@ -156,8 +122,7 @@ def run_case(name, model, tag):
 
 
 def times(case):
-    return sorted((float(t), t) for t in os.listdir(case)
-                  if re.fullmatch(r"[0-9.eE+-]+", t) and float(t) > 0)
+    return [(float(t), t) for t in time_dirs(case)]
 
 
 def norm(v):
@@ -173,11 +138,11 @@ for model, (_, law) in MODELS.items():
     ts = times(case)
     (t_end, name_end), (t_prev, name_prev) = ts[-1], ts[-2]
     lag = lambda n, f: os.path.join(case, n, "lagrangian", "kinematicCloud", f)
-    up = read_list(lag(name_end, "U"))[0]
-    up_prev = read_list(lag(name_prev, "U"))[0]
-    cell = read_positions(lag(name_end, "positions"))[0][1]
-    uc = field_at(read_list(os.path.join(case, name_end, "U.air")), cell)
-    eps = field_at(read_list(os.path.join(case, name_end, "alpha.air")), cell)
+    up = cloud_field(lag(name_end, "U"))[0]
+    up_prev = cloud_field(lag(name_prev, "U"))[0]
+    cell = positions(lag(name_end, "positions"))[0][1]
+    uc = field_at(read_field(os.path.join(case, name_end, "U.air")), cell)
+    eps = field_at(read_field(os.path.join(case, name_end, "alpha.air")), cell)
     slip = norm([a - b for a, b in zip(uc, up)])
     change = abs(norm(up) - norm(up_prev)) / norm(up)
     # the stock formula's root of Sp(w) w = V_p (rho_p - rho_g) g (gravity force m g (1 - rho_c/rho_p))
@@ -242,10 +207,10 @@ for model, (_, law) in MODELS.items():
     prev = None
     for t, name in ts:
         lag = os.path.join(case, name, "lagrangian", "kinematicCloud")
-        cur = dict(U=read_list(os.path.join(lag, "U")),
-                   pos=read_positions(os.path.join(lag, "positions")),
-                   Uc=read_list(os.path.join(case, name, "U.air")),
-                   alpha=read_list(os.path.join(case, name, "alpha.air")), t=t)
+        cur = dict(U=cloud_field(os.path.join(lag, "U")),
+                   pos=positions(os.path.join(lag, "positions")),
+                   Uc=read_field(os.path.join(case, name, "U.air")),
+                   alpha=read_field(os.path.join(case, name, "alpha.air")), t=t)
         if prev is not None:   # step prev -> cur used the fields written at prev
             for i, (up0, up1) in enumerate(zip(prev["U"], cur["U"])):
                 cell = prev["pos"][i][1]

@@ -15,7 +15,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coupled_runs  # noqa: E402  (socket folder, background processes killed at exit)
-from coupled_runs import STARTED, fail  # noqa: E402
+from coupled_runs import STARTED, fail, thermo_rows  # noqa: E402
 
 MODE, LMP, PEER, INPUTS, WORK = sys.argv[1:6]
 EXTRA = sys.argv[6] if len(sys.argv) > 6 else None
@@ -77,16 +77,7 @@ def report(name):
 
 def thermo(name):
     """The thermo table of a run's log as a list of dicts."""
-    header, rows = None, []
-    with open(os.path.join(WORK, name + ".log")) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header = words
-            elif header and line.startswith("Loop time"):
-                header = None  # rows of every run, in order
-            elif header and words and re.fullmatch(r"-?\d+", words[0]):
-                rows.append(dict(zip(header, (float(w) for w in words))))
+    rows = thermo_rows(os.path.join(WORK, name + ".log"))  # rows of every run, in order
     if not rows:
         fail(f"no thermo output in {name}.log")
     return rows

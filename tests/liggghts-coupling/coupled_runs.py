@@ -3,14 +3,15 @@ peer, run pcdd-liggghts or the in-process program under a time-out, read thermo 
 reports. Every process runs under a time-out and is killed at exit, so nothing can hang."""
 import atexit
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import thermo_blocks, thermo_rows  # noqa: E402,F401 (thermo_rows for coupled_check)
 
 # UNIX socket paths are limited to 107 bytes: keep them in a short temporary folder.
 SOCKDIR = tempfile.mkdtemp(prefix="pcdd-cpl-")
@@ -71,17 +72,9 @@ def report(work, name):
 
 def thermo_lines(work, name):
     """The thermo rows of a log as text lines (for bitwise comparison) and as dicts."""
-    header, lines, rows = None, [], []
-    with open(os.path.join(work, name + ".log")) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header = words
-            elif header and line.startswith("Loop time"):
-                header = None
-            elif header and words and re.fullmatch(r"-?\d+", words[0]):
-                lines.append(line.strip())
-                rows.append(dict(zip(header, (float(w) for w in words))))
+    blocks = thermo_blocks(os.path.join(work, name + ".log"))
+    lines = [line.strip() for b in blocks for line in b.lines]
+    rows = [row for b in blocks for row in b.rows()]
     if not rows:
         fail(f"no thermo output in {name}.log")
     return lines, rows

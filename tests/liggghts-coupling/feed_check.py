@@ -15,8 +15,9 @@ import shutil
 import subprocess
 import sys
 import tempfile
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import read_frame, thermo_blocks  # noqa: E402
 
 MODE, LMP, INPUTS, WORK = sys.argv[1:5]
 os.makedirs(WORK, exist_ok=True)
@@ -69,15 +70,7 @@ if proc.returncode != 0:
 if nprocs > 1 and "1 by 2 by 1" not in proc.stdout:
     fail("expected the box split in y over 2 ranks (outlet and feed band on different ranks)")
 
-header, rows = None, []
-for line in open(os.path.join(WORK, "log.feed")):
-    w = line.split()
-    if w[:1] == ["Step"]:
-        header = w
-    elif header and line.startswith("Loop time"):
-        break
-    elif header and w and w[0].isdigit():
-        rows.append(dict(zip(header, map(float, w))))
+rows = thermo_blocks(os.path.join(WORK, "log.feed"))[0].rows()
 max_waiting = 0
 for r in rows:
     if r["Atoms"] + r["feed[3]"] != N0 or r["feed[5]"] != N0:
@@ -117,12 +110,12 @@ if count_sum != removed:
 if err_m > 1e-12 or abs(mass_sum - mass_removed) > 1e-12 * mass_removed:
     fail("the flux file's masses do not sum to the removed mass")
 
-lines = open(os.path.join(WORK, "final.dump")).read().split("ITEM: ATOMS")[-1].strip().splitlines()[1:]
-ids = [int(l.split()[0]) for l in lines]
+final = read_frame(os.path.join(WORK, "final.dump"), -1).rows
+ids = [int(r[0]) for r in final]
 if len(ids) != last["Atoms"] or len(set(ids)) != len(ids) or max(ids) > N0:
     fail(f"final dump: {len(ids)} particles, {len(set(ids))} distinct ids (max {max(ids)})")
-for l in lines:
-    _, x, y, z, r = map(float, l.split())
+for row in final:
+    _, x, y, z, r = map(float, row)
     if not (0 <= x <= 2.5e-3 and 0 <= y <= 5e-3):
         fail(f"particle outside the box at {x} {y} {z}")
 if MODE == "coupled":

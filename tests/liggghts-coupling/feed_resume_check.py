@@ -13,8 +13,9 @@ import os
 import shutil
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import thermo_blocks  # noqa: E402
 
 LMP, INPUTS, WORK = sys.argv[1:4]
 shutil.rmtree(WORK, ignore_errors=True)
@@ -32,15 +33,7 @@ def leg(n):
     if r.returncode != 0:
         print(r.stdout[-3000:])
         fail(f"leg {n}: pcdd-liggghts exited with {r.returncode}")
-    header, rows = None, []
-    for line in open(os.path.join(WORK, f"log.leg{n}")):
-        w = line.split()
-        if w[:1] == ["Step"]:
-            header = w
-        elif header and line.startswith("Loop time"):
-            break
-        elif header and w and w[0].isdigit():
-            rows.append(dict(zip(header, map(float, w))))
+    rows = thermo_blocks(os.path.join(WORK, f"log.leg{n}"))[0].rows()
     for r in rows:
         if r["Atoms"] + r["feed[3]"] != N0:
             fail(f"leg {n}, step {r['Step']:.0f}: {r['Atoms']:.0f} in system + {r['feed[3]']:.0f} "

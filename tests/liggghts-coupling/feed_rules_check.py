@@ -25,8 +25,9 @@ import os
 import shutil
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import dump_frames, read_frame, thermo_rows  # noqa: E402
 
 MODE, LMP, INPUTS, WORK = sys.argv[1:5]
 shutil.rmtree(WORK, ignore_errors=True)
@@ -56,19 +57,11 @@ def run(leg, rule, tag, nhalf=NHALF, feedvel="velocity 0.0 1.5 0.0", dumpall=0):
     if r.returncode != 0:
         print(r.stdout[-3000:])
         fail(f"{tag}: pcdd-liggghts exited with {r.returncode}")
-    header, rows = None, []
-    for line in open(os.path.join(WORK, f"log.{tag}")):
-        w = line.split()
-        if w[:1] == ["Step"]:
-            header = w
-        elif header and line.startswith("Loop time"):
-            header = None
-        elif header and w and w[0].isdigit():
-            rows.append(dict(zip(header, map(float, w))))
-    return rows
+    return thermo_rows(os.path.join(WORK, f"log.{tag}"))
 
 
 def last_frame(path):
+    """The last frame of a dump as text (compared bitwise)."""
     return open(path).read().split("ITEM: TIMESTEP")[-1]
 
 
@@ -111,8 +104,7 @@ if MODE == "rate":
           f"system (750 at the start)")
     if last["feed[8]"] <= 0 or last["Atoms"] <= N0:
         fail("the count did not grow: the test does not exercise new particles")
-    ids = [int(l.split()[0]) for l in last_frame(os.path.join(WORK, "flux.rate.dump")).split(
-        "ITEM: ATOMS")[1].strip().splitlines()[1:]]
+    ids = [int(r[0]) for r in read_frame(os.path.join(WORK, "flux.rate.dump"), -1).rows]
     if len(set(ids)) != len(ids) or len(ids) != last["Atoms"]:
         fail(f"final dump: {len(ids)} particles, {len(set(ids))} distinct ids")
     fr = flux_rows("rate")
@@ -230,9 +222,8 @@ elif MODE == "accelerated":
         return VINF * (-math.expm1(-t / TAU))
 
     prev, checked, worst = {}, 0, 0.0
-    for block in open(os.path.join(WORK, "flux.accel.all")).read().split("ITEM: TIMESTEP")[1:]:
-        lines = block.split("ITEM: ATOMS")[1].strip().splitlines()[1:]
-        now = {int(l.split()[0]): tuple(map(float, l.split()[1:])) for l in lines}
+    for frame in dump_frames(os.path.join(WORK, "flux.accel.all")):
+        now = {i: tuple(v) for i, v in frame.by_id().items()}
         for i, (y, vy) in now.items():
             if i in prev and prev[i][0] > 4.0e-3 and y < 1.0e-3:  # re-fed at this check
                 want = v_of(y) - G * DT / 2

@@ -19,15 +19,10 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
 D, A, H0, S_MAX = 54e-6, 1e-20, 0.4e-9, 5e-6
-
-
-def read_dump(path):
-    lines = open(path).read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    return {int(l.split()[0]): [float(v) for v in l.split()[1:]] for l in lines[start:]}
 
 
 def energy_pp(ri, rj, s):
@@ -91,7 +86,7 @@ def main():
         lr.run(exe, os.path.join(inputs, "in.cohesion_forces"), wd, nprocs=nprocs,
                variables=dict(data=os.path.abspath(data), newton=newton, skin=1e-5, smax=S_MAX, A=A,
                               dumpfile="f.dump"))
-        runs[name] = read_dump(os.path.join(wd, "f.dump"))
+        runs[name] = read_frame(os.path.join(wd, "f.dump")).by_id()
         header, trows = lr.thermo_table(os.path.join(wd, "log.liggghts"))
         energies[name] = trows[0][header.index("vdw")]
     ref = runs["np1"]

@@ -27,6 +27,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
 D = 54e-6
@@ -39,19 +40,6 @@ def make(mode, path, *args):
                    + [str(a) for a in args], check=True)
 
 
-def read_dump(path):
-    rows = {}
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    for l in lines[start:]:
-        if l.startswith("ITEM:"):
-            break
-        w = l.split()
-        rows[int(w[0])] = [float(v) for v in w[1:]]
-    return rows
-
-
 def run_bed(exe, inputs, workdir, nprocs, poro, groupids=0):
     os.makedirs(workdir, exist_ok=True)
     data = os.path.join(workdir, "bed.data")
@@ -61,7 +49,7 @@ def run_bed(exe, inputs, workdir, nprocs, poro, groupids=0):
            variables=dict(data="bed.data", bx="f", by="f", bz="f", skin=5e-6, dumpfile="eps.dump",
                           poro=poro, groupids=groupids))
     header, rows = lr.thermo_table(os.path.join(workdir, "log.liggghts"))
-    return read_dump(os.path.join(workdir, "eps.dump")), rows[0][header.index("eps[1]")]
+    return read_frame(os.path.join(workdir, "eps.dump")).by_id(), rows[0][header.index("eps[1]")]
 
 
 # lambda calibrated on the bed's filling ratio, which the plugin takes from the box
@@ -90,7 +78,7 @@ def main():
             bounds = dict(bx="f", by="p", bz="p")
         lr.run(exe, os.path.join(inputs, "in.porosity_dump"), workdir,
                variables=dict(bounds, data="lat.data", skin=5e-6, dumpfile="eps.dump", poro=poro))
-        rows = read_dump(os.path.join(workdir, "eps.dump"))
+        rows = read_frame(os.path.join(workdir, "eps.dump")).by_id()
         eps = [r[4] for r in rows.values()]
         worst = max(abs((1.0 - e) - (1.0 - exact)) / (1.0 - exact) for e in eps)
         near_wall = [r[4] for r in rows.values() if r[0] < 3 * H]

@@ -27,23 +27,11 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
 D = 54e-6
 H = 2.5 * D
-
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    rows = {}
-    for l in lines[start:]:
-        if l.startswith("ITEM:"):
-            break
-        w = l.split()
-        rows[int(w[0])] = w[1:]  # strings: compared bitwise through %.17g
-    return rows
 
 
 def lambda_and_clamps(workdir, fixid):
@@ -74,10 +62,10 @@ def main():
         runs[name] = (wd, fixid, out)
 
     lam_first, clamps_first = lambda_and_clamps(first, "eps")
-    ref = read_dump(os.path.join(first, "eps.dump"))
+    ref = read_frame(os.path.join(first, "eps.dump")).by_id(strings=True)
     wd, fixid, out = runs["restart"]
     lam_restart, clamps_restart = lambda_and_clamps(wd, fixid)
-    got = read_dump(os.path.join(wd, "eps.dump"))
+    got = read_frame(os.path.join(wd, "eps.dump")).by_id(strings=True)
     wd_c, fixid_c, _ = runs["control"]
     lam_control, _ = lambda_and_clamps(wd_c, fixid_c)
 
@@ -135,9 +123,9 @@ def check_off_step(exe, inputs, workdir, data, settings, ref400):
            variables=dict(restartfile=restart_file, steps=0, dowrite=0, writefile="none",
                           dumpfile="eps.dump", dumpevery=4, fixid="e2", h=H,
                           settings=settings, **{"lambda": repr(lam)}))
-    cont = read_dump(os.path.join(first, "eps.dump"))
-    got = read_dump(os.path.join(resumed, "eps.dump"))
-    fresh = read_dump(os.path.join(fresh_dir, "eps.dump"))
+    cont = read_frame(os.path.join(first, "eps.dump")).by_id(strings=True)
+    got = read_frame(os.path.join(resumed, "eps.dump")).by_id(strings=True)
+    fresh = read_frame(os.path.join(fresh_dir, "eps.dump")).by_id(strings=True)
     rel = max(abs(float(fresh[i][3]) - float(cont[i][3])) / float(cont[i][3]) for i in cont)
     print(f"step 404: a fresh evaluation (fix e2, lambda {lam!r}) differs from the step-400 "
           f"values by up to {rel:.2e} relative")

@@ -1,10 +1,11 @@
 """Helpers shared by the LIGGGHTS integration tests: run a LIGGGHTS executable on an input
-script in a scratch folder and read its thermo output."""
+script in a scratch folder and read its thermo output (python/pcdd/liggghts.py)."""
 import os
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402,F401 (the scripts call lr.fail)
+from pcdd.liggghts import thermo_blocks  # noqa: E402
 
 
 def run(executable, script, workdir, variables=None, nprocs=1, log="log.liggghts", check=True):
@@ -22,22 +23,6 @@ def run(executable, script, workdir, variables=None, nprocs=1, log="log.liggghts
         sys.stderr.write(proc.stdout[-4000:])
         raise SystemExit(f"FAIL: {' '.join(cmd)} exited with {proc.returncode}")
     return proc.returncode, proc.stdout
-
-
-def thermo_blocks(log_path):
-    """Thermo tables of a LIGGGHTS log: list of (header words, list of rows as strings)."""
-    blocks, header, rows = [], None, []
-    with open(log_path) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header, rows = words, []
-            elif header is not None and line.startswith("Loop time"):
-                blocks.append((header, rows))
-                header = None
-            elif header is not None and words and words[0].lstrip("-").isdigit():
-                rows.append(line.rstrip("\n"))
-    return blocks
 
 
 def thermo_table(log_path, block=-1):

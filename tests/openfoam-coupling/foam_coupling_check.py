@@ -18,8 +18,9 @@ import signal
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, edit, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import edit, fail  # noqa: E402
 
 MODE, TUTORIAL, WORK, FOAM, LMP, REF = sys.argv[1:7]
 

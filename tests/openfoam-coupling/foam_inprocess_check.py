@@ -11,15 +11,17 @@ MODE: vs-socket | mpi | missing-input | input-not-file | drag-law-mismatch |
       dem-ends-early | dem-too-long
 
 Every process runs under a time-out (killed at exit), so nothing can hang the suite."""
-import math
 import os
 import re
 import shutil
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, edit, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import edit, fail  # noqa: E402
+from pcdd.liggghts import read_frame, thermo_blocks  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
 
 MODE, TUTORIAL, WORK, FOAM, LMP, MAKE = sys.argv[1:7]
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
@@ -203,11 +205,8 @@ def dump_frames(case):
     for f in os.listdir(os.path.join(case, "post")):
         if not f.endswith(".dump"):
             continue
-        lines = text(case, os.path.join("post", f)).splitlines()
-        step = int(lines[1])
-        n = int(lines[3])
-        i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-        frames[step] = [[float(w) for w in l.split()] for l in lines[i:i + n]]
+        frame = read_frame(os.path.join(case, "post", f))
+        frames[frame.step] = frame.floats()
     return frames
 
 
@@ -219,24 +218,16 @@ def riser_averages(case):
     steps = sorted(frames)[1:]
     low = sum(sum(1 for r in frames[s] if r[2] < 5e-3) / len(frames[s]) for s in steps) / len(steps)
     vy = sum(sum(r[6] for r in frames[s]) / len(frames[s]) for s in steps) / len(steps)
-    rows = [l.split() for l in text(case, "post/outlet_flux.dat").splitlines()
-            if l.strip() and not l.startswith("#")]
+    rows = read_table(os.path.join(case, "post", "outlet_flux.dat"))
     return {"lower-half share": low, "mean v_y [m/s]": vy,
-            "particles out": sum(float(r[1]) for r in rows)}, frames
+            "particles out": sum(r[1] for r in rows)}, frames
 
 
 def thermo_rows(case):
     """Thermo rows of log.liggghts: step time atoms ke epsmean vymean removed fed waiting total."""
-    rows = []
-    for l in text(case, "log.liggghts").splitlines():
-        w = l.split()
-        if len(w) != 10:
-            continue
-        try:
-            rows.append([float(x) for x in w])
-        except ValueError:
-            pass
-    return rows
+    return [[float(v) for v in line.split()]
+            for b in thermo_blocks(os.path.join(case, "log.liggghts")) if len(b.header) == 10
+            for line in b.lines]
 
 
 def mpi():

@@ -18,8 +18,10 @@ import re
 import shutil
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd import ReadError  # noqa: E402
+from pcdd.checks import fail  # noqa: E402
+from pcdd.foam import internal_field, time_dirs  # noqa: E402
 
 ARGS = None
 
@@ -52,16 +54,10 @@ def solver(d, log="log.pcddFoam", extra=(), expect_ok=True):
 
 
 def latest_time(d):
-    times = []
-    for n in os.listdir(d):
-        try:
-            if n != "0":
-                times.append((float(n), n))
-        except ValueError:
-            pass
+    times = time_dirs(d)
     if not times:
         fail("no time folder written in " + d)
-    return max(times)[1]
+    return times[-1]
 
 
 def _parse_list(kind, n, body):
@@ -73,12 +69,11 @@ def _parse_list(kind, n, body):
 
 
 def read_internal(path):
-    """internalField of an ASCII OpenFOAM field (uniform fields are not expanded)."""
-    s = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", s)
-    if not m:
-        fail("no nonuniform internalField in " + path)
-    return _parse_list(m.group(1), int(m.group(2)), s[m.end():])
+    """internalField of an ASCII OpenFOAM field, one value per cell (a uniform field fails)."""
+    try:
+        return internal_field(path)
+    except ReadError as e:
+        fail(str(e))
 
 
 def read_patch(path, patch):

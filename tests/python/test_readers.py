@@ -32,6 +32,11 @@ class Thermo(unittest.TestCase):
         # the last run has no "Loop time" (a log cut short): its rows still count
         self.assertEqual(b[2].rows(), [{"Step": 0.0, "Time": 0.0}, {"Step": 500.0, "Time": 5e-4}])
 
+    def test_text(self):
+        with open(data("log.thermo")) as f:
+            text = f.read()
+        self.assertEqual(liggghts.thermo_blocks_in(text), liggghts.thermo_blocks(data("log.thermo")))
+
     def test_rows(self):
         rows = liggghts.thermo_rows(data("log.thermo"))
         self.assertEqual([r["Step"] for r in rows], [0, 100, 200, 200, 300, 0, 500])

@@ -26,20 +26,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LIGGGHTS_TESTS = os.path.join(HERE, "..", "liggghts")
 sys.path.insert(0, LIGGGHTS_TESTS)
 import liggghts_run as lr  # noqa: E402
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import read_frame  # noqa: E402
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
 D = 54e-6
 H = 2.5 * D
 STEPS = 16
-
-
-def read_dump_eps(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    return {int(l.split()[0]): float(l.split()[4]) for l in lines[start:]}
 
 
 def main():
@@ -62,7 +56,7 @@ def main():
         fail("the restart file must hold exactly one record with the magic PCDR")
     # One particle's epsilon_i (the values of step STEPS, an evaluation step: also those in
     # the restart file), found by its 8 bytes; one whose bytes occur once in the file.
-    eps = read_dump_eps(os.path.join(first, "eps.dump"))
+    eps = {i: r[3] for i, r in read_frame(os.path.join(first, "eps.dump")).by_id().items()}
     eps_at, eps_tag = None, None
     for tag, e in sorted(eps.items()):
         b = struct.pack("<d", e)

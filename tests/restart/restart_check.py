@@ -28,8 +28,10 @@ import shutil
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import thermo_blocks_in  # noqa: E402
 
 if len(sys.argv) != 9:
     print(__doc__)
@@ -203,12 +205,8 @@ def run_leg(case, tag, end_time, dem_vars):
 
 def thermo_rows(screen):
     """Thermo rows (step atoms removed fed waiting in+waiting lambda) by step."""
-    rows = {}
-    for line in screen.splitlines():
-        f = line.split()
-        if len(f) == 7 and f[0].isdigit():
-            rows[int(f[0])] = f
-    return rows
+    return {int(line.split()[0]): line.split()
+            for b in thermo_blocks_in(screen) if len(b.header) == 7 for line in b.lines}
 
 
 def calibrated_lambda(screen):

@@ -8,8 +8,8 @@ import os
 import shutil
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import fail  # noqa: E402
 
 CASE, WORK, FOAM = (os.path.abspath(a) for a in sys.argv[1:4])
 

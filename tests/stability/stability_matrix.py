@@ -30,20 +30,16 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd import ReadError, liggghts  # noqa: E402
+from pcdd.proc import STARTED  # noqa: E402  (killed at exit)
+
 PI = math.pi
 # Particle and gas of the micro riser (doc/design.md §2).
 D, RHO_P, RHO_G, MU, G = 54e-6, 930.0, 1.28, 1.7e-5, 9.81
 E_REST = 0.5  # coefficient of restitution of the damped contacts below
 SOCKDIR = tempfile.mkdtemp(prefix="pcdd-stab-")
-STARTED = []
-
-
-@atexit.register
-def _cleanup():
-    for p in STARTED:
-        if p.poll() is None:
-            p.kill()
-    shutil.rmtree(SOCKDIR, ignore_errors=True)
+atexit.register(shutil.rmtree, SOCKDIR, True)
 
 
 # ---- physics written out here (independent of pcdd's code) -------------------------------
@@ -199,22 +195,7 @@ def lines_starting(out, word):
 
 def thermo_rows(log_path):
     """Thermo rows of every run in a LIGGGHTS log, as dicts."""
-    header, rows = None, []
-    if not os.path.exists(log_path):
-        return rows
-    with open(log_path, errors="replace") as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header = words
-            elif header and line.startswith("Loop time"):
-                header = None
-            elif header and words and re.fullmatch(r"-?\d+", words[0]) and len(words) == len(header):
-                try:
-                    rows.append(dict(zip(header, (float(w) for w in words))))
-                except ValueError:
-                    pass
-    return rows
+    return liggghts.thermo_rows(log_path) if os.path.exists(log_path) else []
 
 
 MATERIAL = """fix m1 all property/global kn peratomtypepair 1 {kn!r}
@@ -674,19 +655,13 @@ def quintic_3d(r, h):
 
 
 def read_dump(path):
-    """The last snapshot of a dump custom file: list of dicts."""
-    snaps, cols, cur = [], None, None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("ITEM: ATOMS"):
-                cols = line.split()[2:]
-                cur = []
-                snaps.append(cur)
-            elif line.startswith("ITEM:"):
-                cols = None
-            elif cols:
-                cur.append(dict(zip(cols, map(float, line.split()))))
-    return snaps[-1] if snaps else []
+    """The last snapshot of a dump custom file: list of dicts ([] if it has no whole frame: a
+    run that died while writing it fails the per-particle check)."""
+    try:
+        frame = liggghts.read_frame(path, -1)
+    except ReadError:
+        return []
+    return [dict(zip(frame.columns, map(float, r))) for r in frame.rows]
 
 
 def kernel_drag_case(case, params, positions, lam, h, floor=0.36, law="PCDD"):
