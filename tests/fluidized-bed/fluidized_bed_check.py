@@ -12,6 +12,7 @@ import shutil
 import subprocess
 import sys
 
+REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 WALL_LIMIT = 140   # [s] whole run; each program also has its own timeout inside Allrun
 
 
@@ -23,7 +24,8 @@ def main():
     shutil.rmtree(dst, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
     shutil.copytree(case, dst, ignore=shutil.ignore_patterns("runs", "log.*", "*.png", "sweep.dat"))
-    env = dict(os.environ, PCDD_FOAM_BIN=foam, PCDD_LIGGGHTS_BIN=lmp, PCDD_WEN_YU_BIN=wen_yu,
+    # PCDD_REPO: the copied case's scripts import the repository's python/pcdd.
+    env = dict(os.environ, PCDD_REPO=REPO, PCDD_FOAM_BIN=foam, PCDD_LIGGGHTS_BIN=lmp, PCDD_WEN_YU_BIN=wen_yu,
                PCDD_RUN_TIMEOUT="120")
     try:
         proc = subprocess.run([os.path.join(dst, "Allrun"), "--short"], cwd=dst, env=env,

@@ -159,8 +159,10 @@ def settling(scheme=None):
     case = fresh_case("settling" + ("_" + scheme if scheme else ""))
     if scheme:
         use_scheme(case, scheme)
+    # PCDD_REPO: the copied case's check.py imports the repository's python/pcdd.
     env = dict(os.environ, PCDD_FOAM_BIN=FOAM, PCDD_LIGGGHTS_BIN=LMP, PCDD_SETTLING_REFERENCE=REF,
-               PCDD_RUN_TIMEOUT="100")
+               PCDD_RUN_TIMEOUT="100",
+               PCDD_REPO=os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     t0 = time.time()
     r = subprocess.run([os.path.join(case, "Allrun"), "--short"], cwd=case, env=env,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=110)

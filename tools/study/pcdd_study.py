@@ -119,6 +119,8 @@ def run_variant(spec, spec_dir, name, values, workdir, timeout):
     ignore = shutil.ignore_patterns(*spec.get("copy_ignore", []))
     shutil.copytree(case, dest, symlinks=True, ignore=ignore)
     env = dict(os.environ)
+    # A case copied out of the tree finds the repository's python/ (python/pcdd) through it.
+    env.setdefault("PCDD_REPO", os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     env["PCDD_STUDY_CASE"] = case
     env["PCDD_STUDY_VARIANT"] = name
     for k, v in spec.get("env", {}).items():

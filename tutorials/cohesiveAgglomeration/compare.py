@@ -3,19 +3,16 @@
 contacts per particle, isolated particles and kinetic energy over time; plots them to
 post/agglomeration.png."""
 import os
+import sys
+
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd.liggghts import thermo_rows  # noqa: E402
 
 
 def thermo(path):
-    rows, header = [], None
-    for line in open(path):
-        w = line.split()
-        if w[:1] == ["Step"]:
-            header = w
-        elif header and w and w[0].isdigit() and len(w) == len(header):
-            rows.append(dict(zip(header, map(float, w))))
-        elif line.startswith("Loop time"):
-            header = None
-    return [r for r in rows if "meancont" in r]
+    """The thermo rows of the runs with the contact statistics (the settling run has none)."""
+    return [r for r in thermo_rows(path) if "meancont" in r]
 
 
 runs = {"no cohesion (A = 0)": thermo("log.nocohesion"), "cohesion (A = 1e-20 J)": thermo("log.cohesive")}

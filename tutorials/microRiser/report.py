@@ -16,17 +16,14 @@ centres lie in the lowest 2, 5 and 10 mm. Bai & Kato's correlation of the dense-
 holdup is NOT evaluated: its published coefficients could not be found in any source this
 project could read (see the section of report.md), and none are made up.
 """
+import argparse
+import os
 import re
 import sys
 
-
-def table(path):
-    rows = []
-    with open(path) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                rows.append([float(v) for v in line.split()])
-    return rows
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd.tables import read_table as table  # noqa: E402
 
 
 def settings(path):
@@ -149,10 +146,16 @@ def snapshot_section(p, stats):
 
 
 def main():
-    if len(sys.argv) != 6:
-        sys.exit(__doc__)
-    stats, flux_file, demo_log, t_end, wall = sys.argv[1:]
-    t_end, wall = float(t_end), float(wall)
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("stats_dir", help="pcdd-riser-stats' output folder")
+    ap.add_argument("outlet_flux_file", help="the riser's outlet flux table (post/outlet_flux.dat)")
+    ap.add_argument("pcdd_demo_log", help="pcdd-demo's output (the correlations)")
+    ap.add_argument("t_end", type=float, help="the simulated time [s]")
+    ap.add_argument("wall_seconds", type=float, help="the run's wall time [s]")
+    a = ap.parse_args()
+    stats, flux_file, demo_log, t_end, wall = (a.stats_dir, a.outlet_flux_file, a.pcdd_demo_log,
+                                               a.t_end, a.wall_seconds)
     demo = open(demo_log).read()
     u_t = demo_value(demo, r"terminal velocity.*u_t = ([0-9.eE+-]+)", "u_t")
     u_mf = demo_value(demo, r"U_mf = ([0-9.eE+-]+)", "U_mf")

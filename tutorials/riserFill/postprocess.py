@@ -4,16 +4,18 @@ first dump), and plots its histogram to post/porosity_histogram.png."""
 import glob
 import os
 import re
+import sys
+
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd.liggghts import read_frame  # noqa: E402
 
 lam = re.findall(r"lambda = ([0-9.eE+-]+) calibrated on (\d+) particles, filling ratio ([0-9.eE+-]+)",
                  open("log.liggghts").read())
 if lam:
     print(f"lambda = {lam[0][0]} (calibrated on {lam[0][1]} particles, filling ratio {lam[0][2]})")
 dumps = sorted(glob.glob("post/riser_*.dump"), key=lambda p: int(re.findall(r"(\d+)", p)[-1]))
-lines = open(dumps[0]).read().splitlines()
-cols = lines[next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))].split()[2:]
-start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-eps = sorted(float(l.split()[cols.index("f_eps")]) for l in lines[start:])
+eps = sorted(read_frame(dumps[0]).column("f_eps"))
 n = len(eps)
 mean = sum(eps) / n
 print(f"{n} particles: epsilon_i mean {mean:.4f}, min {eps[0]:.4f}, 5% {eps[n // 20]:.4f}, "

@@ -8,55 +8,39 @@
   * how much the particle drags the gas along (largest gas speed / terminal velocity) and the
     hydrostatic pressure gradient of the still gas (rho grad p = rho_g g, 1e-6).
 usage: check.py SETTLING_REFERENCE [DRAG_LAW]   (default SchillerNaumann: the published root)"""
-import glob
+import argparse
 import json
 import math
 import os
-import re
 import subprocess
 import sys
+
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd.foam import internal_field, read_field, time_dirs  # noqa: E402
+from pcdd.liggghts import thermo_rows  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
 
 D, RHO_P, RHO_G, MU, G = 54e-6, 930.0, 1.28, 1.7e-5, 9.81
 DT_OUT = 1e-3  # thermo every 1 ms (Allrun: thermo_every DEM steps)
 failures = []
 
+ap = argparse.ArgumentParser(description=__doc__.split("usage:")[0],
+                             formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("reference", help="the reference program pcdd_settling_reference")
+ap.add_argument("law", nargs="?", default="SchillerNaumann",
+                help="the run's drag law (default SchillerNaumann: the published root)")
+ARGS = ap.parse_args()
 
-def thermo(path):
-    header, rows = None, []
-    with open(path) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"]:
-                header = words
-            elif header and line.startswith("Loop time"):
-                header = None
-            elif header and words and re.fullmatch(r"-?\d+", words[0]):
-                rows.append(dict(zip(header, (float(w) for w in words))))
-    return rows
-
-
-def internal_field(path):
-    """Values of an ascii OpenFOAM field's internalField (scalars or vectors)."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m:
-        return None
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
-    kind, body = m.group(1), m.group(3)
-    if kind == "vector":
-        return [tuple(map(float, v.split())) for v in re.findall(r"\(([^()]*)\)", body)]
-    return [float(v) for v in body.split()]
-
-
-rows = thermo("log.liggghts")
+rows = thermo_rows("log.liggghts")
 t_end = rows[-1]["Time"]
 # Another drag law (Allrun's PCDD_SETTLING_DRAG): the reference integrates that law of
 # pcdd::core and takes its own terminal velocity (the root of beta u = buoyant weight) at the
 # porosity of the particle's cell (the sphere wholly inside one 5 x 5 x 10 mm cell).
-LAW = sys.argv[2] if len(sys.argv) > 2 else "SchillerNaumann"
+LAW = ARGS.law
 EPS_CELL = 1 - math.pi * D ** 3 / 6 / (5e-3 * 5e-3 * 10e-3)
 law_args = [] if LAW == "SchillerNaumann" else [LAW, repr(EPS_CELL)]
-ref = subprocess.run([sys.argv[1], str(D), str(RHO_P), str(RHO_G), str(MU), str(G), repr(t_end),
+ref = subprocess.run([ARGS.reference, str(D), str(RHO_P), str(RHO_G), str(MU), str(G), repr(t_end),
                       str(DT_OUT)] + law_args, stdout=subprocess.PIPE, text=True, check=True, timeout=60)
 lines = ref.stdout.split("\n")
 u_t = float(lines[0].split()[1])
@@ -89,8 +73,7 @@ if worst > 0.02:
     failures.append("velocity history off by more than 2 %")
 
 # Momentum exchanged between the two codes.
-data = [list(map(float, l.split())) for l in open("postProcessing/pcddFoam/momentumExchange.dat")
-        if l.strip() and not l.startswith("#")]
+data = read_table("postProcessing/pcddFoam/momentumExchange.dat")
 last = data[-1]
 cum_gas, cum_part, diff, pending = (last[10:13], last[13:16], last[16:19], last[19:22])
 scale = max(abs(x) for x in cum_part)
@@ -110,10 +93,10 @@ if err_dem > 1e-12:
     failures.append("the gas side did not receive the DEM's impulses")
 
 # The gas the particle drags along, and the hydrostatic pressure, at the last time written.
-times = sorted((d for d in glob.glob("[0-9]*") if d != "0" and os.path.isdir(d)), key=float)
-U = internal_field(os.path.join(times[-1], "U"))
+times = time_dirs(".")
+U = read_field(os.path.join(times[-1], "U")).values  # uniform: the one value
 p = internal_field(os.path.join(times[-1], "p"))
-umax = max((sum(c * c for c in u) ** 0.5 for u in U), default=0.0) if U else 0.0
+umax = max((sum(c * c for c in u) ** 0.5 for u in U), default=0.0)
 print(f"largest gas speed at t = {times[-1]} s: {umax:.3e} m/s = {umax / u_t:.2e} of the terminal "
       f"velocity (the gas the particle drags along)")
 # 4 x 4 x 4 cells, x fastest: layers of 16 cells, 10 mm apart in z.

@@ -40,7 +40,13 @@ import math
 import os
 import re
 import subprocess
+import sys
 import tempfile
+
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd.liggghts import read_frame  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
 
 W, H, D, RHO_P, RHO_G = 2.5e-3, 40e-3, 54e-6, 930.0, 1.28
 
@@ -57,13 +63,8 @@ def dumps():
     """(step, columns, rows) of each dump, in step order."""
     out = []
     for path in glob.glob("post/riser_*.dump"):
-        with open(path) as f:
-            lines = f.read().split("\n")
-        step = int(lines[1])
-        i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-        cols = lines[i].split()[2:]
-        rows = [list(map(float, l.split())) for l in lines[i + 1:] if l.strip()]
-        out.append((step, cols, rows))
+        frame = read_frame(path)
+        out.append((frame.step, frame.columns, frame.floats()))
     return sorted(out)
 
 
@@ -141,8 +142,7 @@ def riser_stats(frames, dem_dt, t0):
             raise SystemExit(f"observables: {exe} failed: {r.stdout[-400:]}")
 
         def table(name):
-            return [list(map(float, l.split())) for l in open(os.path.join(out, name))
-                    if l.strip() and not l.startswith("#")]
+            return read_table(os.path.join(out, name))
 
         clusters = [row[1] for row in table("clusters.dat") if row[0] > t0 + 0.5 * dem_dt]
         walls = [row[1:] for row in table("wall_centre.dat") if row[0] > t0 + 0.5 * dem_dt]
@@ -165,7 +165,7 @@ def main():
     obs["cost_wall"], obs["cost_cpu"] = wall, cpu
     text = open("post/outlet_flux.dat").read()
     area = float(re.search(r"cross-section ([0-9.eE+-]+)", text).group(1))
-    rows = [list(map(float, l.split())) for l in text.split("\n") if l.strip() and not l.startswith("#")]
+    rows = read_table("post/outlet_flux.dat")
     mass = sum(r[2] for r in rows if r[0] > t0 + 0.5 * dem_dt)
     obs["outlet_flux"] = mass / (area * t_end)
 
