@@ -19,45 +19,44 @@ riser/feed writes it in post/ beside the dumps in tutorials/microRiser); without
 without porosity_*.vtk, no snapshots. Needs the distribution's matplotlib (python3-matplotlib); run
 it with /usr/bin/python3.
 """
+import argparse
 import os
 import re
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from pcdd import ReadError, foam, liggghts  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
+
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def table(path):
-    rows = []
-    with open(path) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                rows.append([float(v) for v in line.split()])
+    """The columns of a table (tuples), [] if it has no rows."""
+    rows = read_table(path)
     return list(zip(*rows)) if rows else []
 
 
 def main():
-    args = sys.argv[1:]
-
-    def option(name, what):
-        if name not in args:
-            return None
-        k = args.index(name)
-        if k + 1 >= len(args):
-            sys.exit(f"plot_riser_stats.py: {name} needs {what}")
-        value = args[k + 1]
-        del args[k:k + 2]
-        return value
-
-    gas_dir = option("--gas", "an OpenFOAM time directory")
-    dump_dir = option("--dumps", "the folder of the particle dumps riser_<step>.dump")
-    if not args or len(args) > 3 or any(a.startswith("--") for a in args):
-        sys.exit("usage: plot_riser_stats.py STATS_DIR [TITLE] [OUTLET_FLUX_FILE] [--gas TIME_DIR] "
-                 "[--dumps DUMP_DIR]")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n    plot_riser_stats.py")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("stats_dir", metavar="STATS_DIR", help="pcdd-riser-stats' output folder")
+    ap.add_argument("title", metavar="TITLE", nargs="?", default="micro riser",
+                    help="the figures' title (default: micro riser)")
+    ap.add_argument("flux", metavar="OUTLET_FLUX_FILE", nargs="?",
+                    help="the outlet flux file of fix riser/feed")
+    ap.add_argument("--gas", metavar="TIME_DIR",
+                    help="an OpenFOAM time directory with U and C (the bottom-zone velocities)")
+    ap.add_argument("--dumps", metavar="DUMP_DIR",
+                    help="the folder of the particle dumps riser_<step>.dump")
+    a = ap.parse_intermixed_args()
+    gas_dir, dump_dir = a.gas, a.dumps
+    args = [v for v in (a.stats_dir, a.title, a.flux) if v is not None]
     d = args[0]
-    title = args[1] if len(args) > 1 else "micro riser"
+    title = a.title
 
     y, eps = table(os.path.join(d, "axial_profile.dat"))
     yr, er = table(os.path.join(d, "axial_profile_reference.dat"))
@@ -191,43 +190,16 @@ def foam_vector_field(path):
     `uniform (a b c)` (returned as one vector with count None), `nonuniform List<vector> N (...)`
     or the compact `N{(a b c)}` of a list whose values are all equal."""
     try:
-        text = open(path).read()
+        open(path).close()
     except OSError as e:
         sys.exit(f"plot_riser_stats.py: cannot read the gas field {path}: {e.strerror}")
-    fmt = re.search(r"\bformat\s+(\w+)\s*;", text)
-    if fmt and fmt.group(1) != "ascii":
-        sys.exit(f"plot_riser_stats.py: {path} is in '{fmt.group(1)}' format; only ascii fields are "
-                 "read (writeFormat ascii in system/controlDict)")
-    m = re.search(r"\binternalField\s+", text)
-    if not m:
-        sys.exit(f"plot_riser_stats.py: {path} has no internalField")
-    rest = text[m.end():]
-    num = r"[-+0-9.eEinfa]+"
-    vec = rf"\(\s*({num})\s+({num})\s+({num})\s*\)"
-    u = re.match(rf"uniform\s*{vec}\s*;", rest)
-    if u:
-        return [tuple(float(v) for v in u.groups())], None
-    nu = re.match(r"nonuniform\s+List<vector>\s*(\d+)\s*([({])", rest)
-    if not nu:
-        sys.exit(f"plot_riser_stats.py: {path}: internalField is neither 'uniform (x y z)' nor "
-                 "'nonuniform List<vector> N (...)'")
-    n = int(nu.group(1))
-    body = rest[nu.end():]
-    if nu.group(2) == "{":
-        one = re.match(rf"\s*{vec}\s*}}", body)
-        if not one:
-            sys.exit(f"plot_riser_stats.py: {path}: malformed compact list N{{(x y z)}}")
-        return [tuple(float(v) for v in one.groups())] * n, n
-    values = []
-    for v in re.finditer(rf"\s*{vec}", body):
-        if v.start() != (values[-1][1] if values else 0):
-            break  # the list's closing parenthesis
-        values.append((tuple(float(x) for x in v.groups()), v.end()))
-        if len(values) == n:
-            break
-    if len(values) != n:
-        sys.exit(f"plot_riser_stats.py: {path}: internalField announces {n} vectors, {len(values)} read")
-    return [v for v, _ in values], n
+    try:
+        field = foam.read_field(path)
+    except ReadError as e:
+        sys.exit(f"plot_riser_stats.py: {e}")
+    if field.kind != "vector":
+        sys.exit(f"plot_riser_stats.py: {path}: internalField is not a vector field")
+    return field.values, None if field.uniform else len(field.values)
 
 
 def plot_bottom_velocity(d, gas_dir, title):
@@ -338,29 +310,17 @@ def read_porosity_vtk(path):
 def read_dump(path):
     """The first frame of a LIGGGHTS custom dump: (timestep, {column: values})."""
     try:
-        f = open(path)
+        open(path).close()
     except OSError as e:
         sys.exit(f"plot_riser_stats.py: cannot read {path}: {e.strerror}")
-    step, n, cols = None, None, None
-    with f:
-        lines = iter(f)
-        try:
-            for line in lines:
-                if line.startswith("ITEM: TIMESTEP"):
-                    step = int(next(lines))
-                elif line.startswith("ITEM: NUMBER OF ATOMS"):
-                    n = int(next(lines))
-                elif line.startswith("ITEM: ATOMS"):
-                    names = line.split()[2:]
-                    rows = [next(lines).split() for _ in range(n or 0)]
-                    cols = {c: [float(r[i]) for r in rows] for i, c in enumerate(names)}
-                    break
-        except (StopIteration, ValueError, IndexError):
-            sys.exit(f"plot_riser_stats.py: {path}: truncated or malformed dump frame "
-                     f"(announces {n} atoms)")
-    if step is None or cols is None or not all(c in cols for c in ("x", "y", "radius")):
+    try:
+        frame = liggghts.read_frame(path)
+        cols = {c: frame.column(c) for c in frame.columns}
+    except (ReadError, ValueError) as e:
+        sys.exit(f"plot_riser_stats.py: {path}: truncated or malformed dump frame ({e})")
+    if not all(c in cols for c in ("x", "y", "radius")):
         sys.exit(f"plot_riser_stats.py: {path} is not a dump frame with x y radius")
-    return step, cols
+    return frame.step, cols
 
 
 def plot_snapshots(d, dump_dir, title, count=4):

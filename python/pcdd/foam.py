@@ -37,16 +37,29 @@ def _items(kind, n, body, path):
         return [_value(body[1:end], path)] * n
     if kind in ("scalar", "label"):
         words = body.split(")")[0].split()  # short lists are on one line: "4(a b c d)"
-        vals = words[:n]
         conv = int if kind == "label" else float
         try:
-            vals = [conv(v) for v in vals]
+            vals = [conv(v) for v in words]
         except ValueError:
             raise ReadError(f"{path}: a {kind} list has a non-number entry") from None
     else:
-        vals = [tuple(float(x) for x in v.split()) for v in re.findall(r"\(([^()]*)\)", body)[:n]]
+        # Entries "(a b c)" one after the other up to the list's closing ")": a list shorter
+        # than announced must not borrow entries from what follows (a patch's value list).
+        vals, pos = [], 0
+        entry = re.compile(r"\s*\(([^()]*)\)")
+        while True:
+            m = entry.match(body, pos)
+            if not m:
+                break
+            try:
+                vals.append(tuple(float(x) for x in m.group(1).split()))
+            except ValueError:
+                raise ReadError(f"{path}: '({m.group(1)[:40]})' is not a {kind}") from None
+            pos = m.end()
+        if not re.match(r"\s*\)", body[pos:]):
+            raise ReadError(f"{path}: the {kind} list does not close after {len(vals)} entries")
     if len(vals) != n:
-        raise ReadError(f"{path}: the list announces {n} entries, {len(vals)} read")
+        raise ReadError(f"{path}: the list announces {n} {kind}s, {len(vals)} read")
     return vals
 
 

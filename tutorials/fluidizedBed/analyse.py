@@ -14,56 +14,19 @@ measured porosities), the measured U_mf and Wen-Yu's (from pcdd::core via EXE); 
 every run above 1.5 x the fixed-bed line's U_mf meets the same 2 % check."""
 import math
 import os
-import subprocess
 import sys
 
-N, D, RHO_P = 500, 54e-6, 930.0
-RHO_G, MU, G = 1.28, 1.7e-5, 9.81
-WIDTH, THICK, HEIGHT = 1.25e-3, 54e-6, 6e-3   # column; slab thickness t = d_p
-Y_PROBE, Y_DIST, DY = 1.25e-4, 5e-4, 2.5e-4    # probe row centre, distributor, cell height
-NX, NY = 5, 24
-AREA = WIDTH * THICK
-V_P = math.pi * D ** 3 / 6
-WEIGHT_PER_AREA = N * RHO_P * V_P * G * (1 - RHO_G / RHO_P) / AREA
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd import fluidbed  # noqa: E402
+from pcdd.foam import internal_field  # noqa: E402
+
+# The column 1.25 mm x 6 mm, one particle diameter thick (the slab); 5 x 24 cells.
+BED = fluidbed.Bed(n=500, width=1.25e-3, depth=54e-6, height=6e-3, y_probe=1.25e-4, y_dist=5e-4)
+N, D, RHO_P, RHO_G, MU, G = BED.n, BED.d, BED.rho_p, BED.rho_g, BED.mu, BED.g
+DY, NX, NY = 2.5e-4, 5, 24                     # cell height, cells across and up
+AREA, WEIGHT_PER_AREA = BED.area, BED.weight_per_area
 TOL = 0.02
-
-
-def read_probes(run):
-    rows = []
-    with open(os.path.join(run, "postProcessing/pBelowBed/0/p")) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                v = [float(x) for x in line.split()]
-                rows.append((v[0], sum(v[1:]) / len(v[1:])))
-    return rows
-
-
-def read_thermo(run):
-    """Thermo rows of log.liggghts as dicts (columns of in.bed's thermo_style)."""
-    rows, names = [], None
-    with open(os.path.join(run, "log.liggghts")) as f:
-        for line in f:
-            w = line.split()
-            if w[:2] == ["Step", "Time"]:
-                names = w
-            elif names and w and w[0] == "Loop":
-                names = None
-            elif names and len(w) == len(names):
-                try:
-                    rows.append(dict(zip(names, map(float, w))))
-                except ValueError:
-                    pass
-    return rows
-
-
-def read_cell_field(path):
-    with open(path) as f:
-        text = f.read()
-    body = text.split("internalField", 1)[1]
-    if body.lstrip().startswith("uniform"):
-        return [float(body.split()[1].rstrip(";"))] * (NX * NY)
-    vals = body.split("(", 1)[1].split(")", 1)[0].split()
-    return [float(v) for v in vals]
 
 
 def model_a_balance(run, t0):
@@ -76,8 +39,8 @@ def model_a_balance(run, t0):
                    and os.path.exists(os.path.join(run, d, "alpha2D")))
     preds, bed_alpha = [], []
     for tdir in times:
-        a = read_cell_field(os.path.join(run, tdir, "alpha"))
-        a2 = read_cell_field(os.path.join(run, tdir, "alpha2D"))
+        a = internal_field(os.path.join(run, tdir, "alpha"), NX * NY)
+        a2 = internal_field(os.path.join(run, tdir, "alpha2D"), NX * NY)
         dp = 0.0
         for j in range(NY):
             for i in range(NX):
@@ -93,43 +56,16 @@ def model_a_balance(run, t0):
 
 
 def analyse_run(run):
-    probes = read_probes(run)
-    t_end = probes[-1][0]
-    t0 = 0.5 * t_end
-    dps = [RHO_G * p - RHO_G * G * (HEIGHT - Y_PROBE) for t, p in probes if t >= t0]
-    mean = sum(dps) / len(dps)
-    std = math.sqrt(sum((x - mean) ** 2 for x in dps) / len(dps))
-    th = [r for r in read_thermo(run) if r["Time"] >= t0]
-    eps_kernel = sum(r["epsmean"] for r in th) / len(th)
-    y_top = sum(r["ymax"] for r in th) / len(th) + D / 2
-    vy = sum(r["vymean"] for r in th) / len(th)
-    # Lowest particle's gap to the distributor over the window (< 0: some particles touch it,
-    # and the distributor carries part of the weight, which no gas balance sees).
-    gap = min(r["ymin"] for r in th) - D / 2 - Y_DIST
+    res = fluidbed.window(BED, run)
+    th = res.pop("th")
+    res["eps_kernel"] = sum(r["epsmean"] for r in th) / len(th)
     # Mean particle acceleration over the window relative to g: the steady balances neglect it.
-    acc_g = (th[-1]["vymean"] - th[0]["vymean"]) / (th[-1]["Time"] - th[0]["Time"]) / G
-    # Bed porosity from its height: slab solid fraction N V_p / (width t (y_top - y_dist)).
-    eps_bed = 1 - N * V_P / (AREA * (y_top - Y_DIST))
-    res = dict(mean=mean, std=std, t0=t0, t_end=t_end, eps_kernel=eps_kernel, y_top=y_top,
-                eps_bed=eps_bed, vy=vy, acc_g=acc_g, gap=gap,
-                **dict(zip(("steady", "alpha_bed"), model_a_balance(run, t0))))
+    res["acc_g"] = acc_g = (th[-1]["vymean"] - th[0]["vymean"]) / (th[-1]["Time"] - th[0]["Time"]) / G
+    res.update(zip(("steady", "alpha_bed"), model_a_balance(run, res["t0"])))
     # Model-A balance = the steady balance of the fields plus the particles' mean momentum
     # change over the window, N m_p dv/dt / A (negative while a lifted plug decelerates).
     res["model"] = res["steady"] + acc_g * WEIGHT_PER_AREA / (1 - RHO_G / RHO_P)
     return res
-
-
-def run_velocity(run):
-    with open(os.path.join(run, "0/U")) as f:
-        for line in f:
-            if line.strip().startswith("inlet"):
-                return float(line.split("(")[1].split()[1])
-    raise SystemExit(f"analyse.py: no inlet velocity in {run}/0/U")
-
-
-def ergun_dp(u, eps, height):
-    return height * (150 * MU * u * (1 - eps) ** 2 / (eps ** 3 * D ** 2)
-                     + 1.75 * RHO_G * u * u * (1 - eps) / (eps ** 3 * D))
 
 
 def pcdd_fixed_bed_dp(u, eps_kernel, eps_gas):
@@ -145,23 +81,15 @@ def pcdd_fixed_bed_dp(u, eps_kernel, eps_gas):
 
 
 def main():
-    args = sys.argv[1:]
-    short = "--short" in args
-    args = [a for a in args if a != "--short"]
-    if len(args) < 3 or args[0] != "--wen-yu":
-        sys.exit(__doc__)
-    wen_yu = float(subprocess.run([args[1], str(D), str(RHO_P), str(RHO_G), str(MU)], check=True,
-                                  capture_output=True, text=True, timeout=30).stdout)
-    runs = args[2:]
-    print(f"bed weight / area (buoyant, A = {WIDTH*1e3} mm x {THICK*1e6:.0f} um): "
-          f"{WEIGHT_PER_AREA:.4f} Pa (without buoyancy {WEIGHT_PER_AREA/(1-RHO_G/RHO_P):.4f} Pa)")
-    print(f"Wen-Yu U_mf (pcdd::wen_yu_minimum_fluidisation_velocity): {wen_yu*1e3:.4f} mm/s")
+    args = fluidbed.parse_args(__doc__)
+    wen_yu = fluidbed.wen_yu_umf(args.wen_yu, BED)
+    fluidbed.print_weight(BED, f"{BED.width*1e3} mm x {BED.depth*1e6:.0f} um", wen_yu)
     res = []
-    for run in runs:
-        u = run_velocity(run)
+    for run in args.runs:
+        u = fluidbed.run_velocity(run)
         r = analyse_run(run)
         r["u"] = u
-        r["ergun"] = ergun_dp(u, r["eps_bed"], r["y_top"] - Y_DIST)
+        r["ergun"] = fluidbed.ergun_dp(BED, u, r["eps_bed"], r["y_top"] - BED.y_dist)
         r["pcdd"] = pcdd_fixed_bed_dp(u, r["eps_kernel"], r["alpha_bed"])
         res.append(r)
         print(f"{run}: U = {u*1e3:.3f} mm/s, dp_bed = {r['mean']:.4f} +- {r['std']:.4f} Pa "
@@ -172,7 +100,7 @@ def main():
               f"min gap to distributor {r['gap']*1e6:.2f} um, mean v_y {r['vy']*1e3:.3f} mm/s (dv_y/dt = {r['acc_g']*100:+.2f} % g); fixed bed: Ergun {r['ergun']:.3f} Pa, "
               f"PCDD {r['pcdd']:.3f} Pa")
     failed = False
-    if short:
+    if args.short:
         r = res[0]
         dev_model = r["mean"] / r["model"] - 1
         # Information, not a criterion: a few particles left on the distributor carry little.
@@ -196,11 +124,10 @@ def main():
                     f"{r['ergun']:.6g} {r['pcdd']:.6g}\n")
     # Fixed-bed line through 0 from the runs below Wen-Yu's U_mf; the runs above 1.5 x the U_mf
     # that line gives with the weight are the fluidised ones (checked against W/A, 2 %).
-    below = [r for r in res if r["u"] < wen_yu]
-    if not below:
+    below, k = fluidbed.fixed_bed_line(res, wen_yu)
+    if k is None:
         print("analyse.py: no run below Wen-Yu's U_mf: no fixed-bed line")
         return 1
-    k = sum(r["u"] * r["mean"] for r in below) / sum(r["u"] ** 2 for r in below)
     above = [r for r in res if r["u"] > 1.5 * WEIGHT_PER_AREA / k]
     for r in below:
         print(f"fixed bed U = {r['u']*1e3:.3f} mm/s: dp_bed / PCDD fixed-bed value = "
@@ -218,29 +145,9 @@ def main():
         print("analyse.py: no run above 1.5 U_mf")
         return 1
     plateau = sum(r["mean"] for r in above) / len(above)
-    umf = plateau / k
-    print(f"fixed-bed line dp = {k:.1f} Pa/(m/s) U (fit through 0 of U < U_mf(Wen-Yu)), "
-          f"plateau {plateau:.4f} Pa: measured U_mf = {umf*1e3:.4f} mm/s, "
-          f"Wen-Yu {wen_yu*1e3:.4f} mm/s (ratio {umf/wen_yu:.3f})")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        us = [r["u"] * 1e3 for r in res]
-        plt.errorbar(us, [r["mean"] for r in res], yerr=[r["std"] for r in res], fmt="o",
-                     label="pcddFoam + pcdd-liggghts")
-        plt.axhline(WEIGHT_PER_AREA, color="k", lw=0.8, label="buoyant weight / area")
-        plt.axvline(wen_yu * 1e3, color="g", ls="--", lw=0.8, label="Wen-Yu $U_{mf}$")
-        plt.plot(us, [r["pcdd"] for r in res], "x", label="PCDD fixed bed (kernel eps, gas alpha)")
-        plt.plot(us, [r["ergun"] for r in res], "+", label="Ergun at eps(bed height)")
-        plt.ylim(0, 1.5 * WEIGHT_PER_AREA)
-        plt.xscale("log")
-        plt.xlabel("inlet velocity U [mm/s]")
-        plt.ylabel("bed pressure drop [Pa]")
-        plt.legend(fontsize=8)
-        plt.savefig("sweep.png", dpi=120)
-    except ImportError:
-        print("analyse.py: no matplotlib, sweep.png not written")
+    fluidbed.print_umf(k, plateau, wen_yu)
+    fluidbed.plot_sweep(BED, res, wen_yu, "pcddFoam + pcdd-liggghts", lambda plt, us: plt.plot(
+        us, [r["pcdd"] for r in res], "x", label="PCDD fixed bed (kernel eps, gas alpha)"))
     return 1 if failed else 0
 
 

@@ -29,68 +29,28 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 
-N, D, RHO_P = 1500, 54e-6, 930.0
-RHO_G, MU, G = 1.28, 1.7e-5, 9.81
-WIDTH, DEPTH, HEIGHT = 5e-4, 5e-4, 3e-3
-Y_PROBE, Y_DIST = 2.5e-4, 5e-4
-AREA = WIDTH * DEPTH
-V_P = math.pi * D ** 3 / 6
-WEIGHT_PER_AREA = N * RHO_P * V_P * G * (1 - RHO_G / RHO_P) / AREA
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"),
+                os.path.join(os.environ.get("PCDD_REPO", "."), "python")]  # in the tree, or a copy's
+from pcdd import fluidbed  # noqa: E402
+from pcdd.liggghts import dump_frames  # noqa: E402
+
+# The column 0.5 mm x 3 mm x 0.5 mm (y vertical).
+BED = fluidbed.Bed(n=1500, width=5e-4, depth=5e-4, height=3e-3, y_probe=2.5e-4, y_dist=5e-4)
+N, D, RHO_P, RHO_G, MU, G = BED.n, BED.d, BED.rho_p, BED.rho_g, BED.mu, BED.g
+Y_DIST, AREA, V_P, WEIGHT_PER_AREA = BED.y_dist, BED.area, BED.v_p, BED.weight_per_area
 TOL = 0.02
-
-
-def read_probes(run):
-    rows = []
-    with open(os.path.join(run, "postProcessing/pBelowBed/0/p")) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                v = [float(x) for x in line.split()]
-                rows.append((v[0], sum(v[1:]) / len(v[1:])))
-    return rows
-
-
-def read_thermo(run):
-    """Thermo rows of log.liggghts as dicts (columns of in.bed's thermo_style)."""
-    rows, names = [], None
-    with open(os.path.join(run, "log.liggghts")) as f:
-        for line in f:
-            w = line.split()
-            if w[:2] == ["Step", "Time"]:
-                names = w
-            elif names and w and w[0] == "Loop":
-                names = None
-            elif names and len(w) == len(names):
-                try:
-                    rows.append(dict(zip(names, map(float, w))))
-                except ValueError:
-                    pass
-    return rows
+read_thermo = fluidbed.read_thermo
 
 
 def read_dump(run):
     """Frames of RUN/dump.y (Allrun's dump of the particle heights, every 1e-3 s) as
     (step, [y of every particle]); [] if the run has no dump."""
-    frames = []
-    try:
-        f = open(os.path.join(run, "dump.y"))
-    except OSError:
-        return frames
-    with f:
-        lines = f.read().split("\n")
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step, n = int(lines[i + 1]), int(lines[i + 3])
-            # TIMESTEP, step, NUMBER OF ATOMS, n, BOX BOUNDS + 3 lines, ATOMS header: 9 lines.
-            rows = lines[i + 9:i + 9 + n]
-            frames.append((step, [float(r.split()[1]) for r in rows]))
-            i += 9 + n
-        else:
-            i += 1
-    return frames
+    path = os.path.join(run, "dump.y")
+    if not os.path.exists(path):
+        return []
+    return [(f.step, f.column("y")) for f in dump_frames(path)]
 
 
 def bed_expansion(th, frames, dem_dt, t0):
@@ -128,28 +88,19 @@ def bed_expansion(th, frames, dem_dt, t0):
 
 
 def analyse_run(run):
-    probes = read_probes(run)
-    t_end = probes[-1][0]
-    t0 = 0.5 * t_end
-    dps = [RHO_G * p - RHO_G * G * (HEIGHT - Y_PROBE) for t, p in probes if t >= t0]
-    mean = sum(dps) / len(dps)
-    std = math.sqrt(sum((x - mean) ** 2 for x in dps) / len(dps))
-    th = [r for r in read_thermo(run) if r["Time"] >= t0]
-    y_top = sum(r["ymax"] for r in th) / len(th) + D / 2
-    vy = sum(r["vymean"] for r in th) / len(th)
-    gap = min(r["ymin"] for r in th) - D / 2 - Y_DIST  # < 0: some particles touch the distributor
+    res = fluidbed.window(BED, run)
+    th = res.pop("th")
     # Mean momentum change of the particles over the window, per area [Pa].
     inertia = N * RHO_P * V_P * (th[-1]["vymean"] - th[0]["vymean"]) / (
         (th[-1]["Time"] - th[0]["Time"]) * AREA)
-    eps_bed = 1 - N * V_P / (AREA * (y_top - Y_DIST))
     # Thermo rows after t0 each hold the distributor force averaged over the 400 steps before.
     dist = sum(r["fdavg"] for r in th[1:]) / max(1, len(th) - 1) / AREA
     balance = WEIGHT_PER_AREA - dist + inertia
     last = read_thermo(run)[-1]
     dem_dt = last["Time"] / last["Step"] if last["Step"] > 0 else 0.0
-    return dict(mean=mean, std=std, t0=t0, t_end=t_end, y_top=y_top, eps_bed=eps_bed, vy=vy,
-                gap=gap, inertia=inertia, dist=dist, balance=balance,
-                expansion=bed_expansion(th, read_dump(run), dem_dt, t0))
+    res.update(inertia=inertia, dist=dist, balance=balance,
+               expansion=bed_expansion(th, read_dump(run), dem_dt, res["t0"]))
+    return res
 
 
 def run_steps(run):
@@ -233,25 +184,18 @@ def report(run, r):
 
 
 def main():
-    args = sys.argv[1:]
-    short = "--short" in args
-    args = [a for a in args if a != "--short"]
-    if len(args) < 3 or args[0] != "--wen-yu":
-        sys.exit(__doc__)
-    wen_yu = float(subprocess.run([args[1], str(D), str(RHO_P), str(RHO_G), str(MU)], check=True,
-                                  capture_output=True, text=True, timeout=30).stdout)
-    print(f"bed weight / area (buoyant, A = {WIDTH*1e3} mm x {DEPTH*1e3} mm): "
-          f"{WEIGHT_PER_AREA:.4f} Pa (without buoyancy {WEIGHT_PER_AREA/(1-RHO_G/RHO_P):.4f} Pa)")
-    print(f"Wen-Yu U_mf (pcdd::wen_yu_minimum_fluidisation_velocity): {wen_yu*1e3:.4f} mm/s")
+    args = fluidbed.parse_args(__doc__)
+    wen_yu = fluidbed.wen_yu_umf(args.wen_yu, BED)
+    fluidbed.print_weight(BED, f"{BED.width*1e3} mm x {BED.depth*1e3} mm", wen_yu)
     res = []
-    for run in args[2:]:
+    for run in args.runs:
         r = analyse_run(run)
         r["run"] = run
-        r["u"] = run_velocity(run)
-        r["ergun"] = ergun_dp(r["u"], r["eps_bed"], r["y_top"] - Y_DIST)
+        r["u"] = fluidbed.run_velocity(run)
+        r["ergun"] = fluidbed.ergun_dp(BED, r["u"], r["eps_bed"], r["y_top"] - Y_DIST)
         r["dev"] = report(run, r)
         res.append(r)
-    if short:
+    if args.short:
         r = res[0]
         dev_balance = r["mean"] / r["balance"] - 1
         ok_w = abs(r["dev"]) <= TOL
@@ -260,7 +204,7 @@ def main():
               f"{'PASS' if ok_w else 'FAIL'}")
         print(f"check: dp_bed / (momentum balance) - 1 = {dev_balance*100:+.2f} % (tolerance "
               f"{TOL*100:.0f} %): {'PASS' if ok_b else 'FAIL'}")
-        out = observables(args[2], r)
+        out = observables(args.runs[0], r)
         out["failures"] = (([] if ok_w else [f"dp_bed / (W/A) - 1 = {r['dev']*100:+.2f} % beyond "
                                                 f"{TOL*100:.0f} %"])
                            + ([] if ok_b else [f"dp_bed / (momentum balance) - 1 = "
@@ -280,13 +224,12 @@ def main():
     summary = {"weight_per_area": WEIGHT_PER_AREA, "wen_yu_umf": wen_yu,
                "runs": [observables(r["run"], r) for r in res], "failures": []}
     write_json(summary)
-    below = [r for r in res if r["u"] < wen_yu]
-    if not below:
+    below, k = fluidbed.fixed_bed_line(res, wen_yu)
+    if k is None:
         print("analyse.py: no run below Wen-Yu's U_mf: no fixed-bed line")
         summary["failures"].append("no run below Wen-Yu's U_mf: no fixed-bed line")
         write_json(summary)
         return 1
-    k = sum(r["u"] * r["mean"] for r in below) / sum(r["u"] ** 2 for r in below)
     umf_line = WEIGHT_PER_AREA / k
     above = [r for r in res if r["u"] > 1.5 * umf_line]
     if not above:
@@ -309,31 +252,11 @@ def main():
               f"({'steady bed off the distributor: must be' if steady else 'NOT steady or partly on the distributor: not required to be'}"
               f" within {TOL*100:.0f} %): {'PASS' if ok else 'FAIL'}")
     plateau = sum(r["mean"] for r in above) / len(above)
-    umf = plateau / k
     summary["umf_measured"] = plateau / k
     write_json(summary)
-    print(f"fixed-bed line dp = {k:.1f} Pa/(m/s) U (fit through 0 of U < U_mf(Wen-Yu)), plateau "
-          f"{plateau:.4f} Pa: measured U_mf = {umf*1e3:.4f} mm/s, Wen-Yu {wen_yu*1e3:.4f} mm/s "
-          f"(ratio {umf/wen_yu:.3f})")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        us = [r["u"] * 1e3 for r in res]
-        plt.errorbar(us, [r["mean"] for r in res], yerr=[r["std"] for r in res], fmt="o",
-                     label="pcddFoam + pcdd-liggghts (3D)")
-        plt.axhline(WEIGHT_PER_AREA, color="k", lw=0.8, label="buoyant weight / area")
-        plt.axvline(wen_yu * 1e3, color="g", ls="--", lw=0.8, label="Wen-Yu $U_{mf}$")
-        plt.axvline(umf * 1e3, color="r", ls=":", lw=0.8, label="measured $U_{mf}$")
-        plt.plot(us, [r["ergun"] for r in res], "+", label="Ergun at eps(bed height)")
-        plt.ylim(0, 1.5 * WEIGHT_PER_AREA)
-        plt.xscale("log")
-        plt.xlabel("inlet velocity U [mm/s]")
-        plt.ylabel("bed pressure drop [Pa]")
-        plt.legend(fontsize=8)
-        plt.savefig("sweep.png", dpi=120)
-    except ImportError:
-        print("analyse.py: no matplotlib, sweep.png not written")
+    umf = fluidbed.print_umf(k, plateau, wen_yu)
+    fluidbed.plot_sweep(BED, res, wen_yu, "pcddFoam + pcdd-liggghts (3D)", lambda plt, us: plt.axvline(
+        umf * 1e3, color="r", ls=":", lw=0.8, label="measured $U_{mf}$"))
     return 1 if failed else 0
 
 
