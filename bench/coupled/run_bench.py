@@ -34,6 +34,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.proc import wait_rusage  # noqa: E402  (exit code and CPU seconds of a child)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 TUTORIAL = os.path.join(REPO, "tutorials", "microRiser")
@@ -51,20 +54,6 @@ VARIANTS = {
     "H": ("F in one program (transport inprocess)",
           dict(cohesion=1, porosity=1, feed=1, couple=1, inprocess=1)),
 }
-
-
-def wait_rusage(proc, timeout):
-    """Waits for proc; returns (exit code, CPU seconds of that process)."""
-    t0 = time.time()
-    while True:
-        pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            proc.returncode = os.waitstatus_to_exitcode(status)
-            return proc.returncode, ru.ru_utime + ru.ru_stime
-        if time.time() - t0 > timeout:
-            proc.kill()
-            raise SystemExit(f"{proc.args[0]} still runs after {timeout} s: killed")
-        time.sleep(0.02)
 
 
 def liggghts_timers(log):

@@ -31,6 +31,10 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.liggghts import thermo_rows  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 TUTORIAL = os.path.join(REPO, "tutorials", "microRiser")
@@ -115,20 +119,10 @@ def make_case(work, name, scheme, nsteps, ratio=RATIO):
 def outputs(case):
     """Mean particle vy at the end and over the thermo lines, mean kernel porosity at the end,
     the solids mass that left at the outlet."""
-    rows = []
-    header = None
-    for line in open(os.path.join(case, "log.liggghts"), errors="replace"):
-        w = line.split()
-        if w[:1] == ["Step"]:
-            header = w
-        elif header and line.startswith("Loop time"):
-            header = None
-        elif header and w and re.fullmatch(r"\d+", w[0]) and len(w) == len(header):
-            rows.append(dict(zip(header, map(float, w))))
+    rows = thermo_rows(os.path.join(case, "log.liggghts"))
     mass = 0.0
-    for line in open(os.path.join(case, "post", "outlet_flux.dat")):
-        if line.strip() and not line.startswith("#"):
-            mass += float(line.split()[2])
+    for row in read_table(os.path.join(case, "post", "outlet_flux.dat")):
+        mass += row[2]
     return dict(vy_end=rows[-1]["vymean"], vy_avg=statistics.mean(r["vymean"] for r in rows),
                 eps_end=rows[-1]["epsmean"], mass_out=mass)
 

@@ -21,7 +21,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from run_bench import CASE, foam_list, set_entry  # noqa: E402
+from run_bench import CASE, set_entry  # noqa: E402
+from pcdd.foam import cloud_field, positions  # noqa: E402  (python/ on the path through run_bench)
 
 D, RHO, DT = 54e-6, 930.0, 2.5e-7
 MASS = RHO * math.pi / 6 * D ** 3
@@ -79,8 +80,8 @@ def main():
     series = []
     for t in times:
         lag = os.path.join(case, t, "lagrangian", "kinematicCloud")
-        pos = [q[:3] for q in foam_list(os.path.join(lag, "positions"), "vector")]
-        vel = [q[:3] for q in foam_list(os.path.join(lag, "U"), "vector")]
+        pos = [xyz for xyz, _ in positions(os.path.join(lag, "positions"))]
+        vel = [q[:3] for q in cloud_field(os.path.join(lag, "U"))]
         series.append((float(t), pos, vel))
 
     def report(what, m_eff, e_ref, gap_of, vx_rel_of):

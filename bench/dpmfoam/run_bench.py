@@ -44,6 +44,12 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.foam import cloud_field, positions, read_field  # noqa: E402
+from pcdd.liggghts import read_frame  # noqa: E402
+from pcdd.proc import wait_rusage  # noqa: E402
+from pcdd.tables import read_table  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
 CASE = os.path.join(HERE, "case")
@@ -66,16 +72,8 @@ def run_timed(cmd, cwd, log, env=None, timeout=7200):
     with open(log, "w") as out:
         t0 = time.time()
         proc = subprocess.Popen(["nice"] + cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env)
-        while True:
-            pid, status, ru = os.wait4(proc.pid, os.WNOHANG)
-            if pid:
-                wall = time.time() - t0
-                proc.returncode = os.waitstatus_to_exitcode(status)
-                return proc.returncode, wall, ru.ru_utime + ru.ru_stime
-            if time.time() - t0 > timeout:
-                proc.kill()
-                raise SystemExit(f"{cmd[0]} still runs after {timeout} s: killed (log {log})")
-            time.sleep(0.05)
+        rc, cpu = wait_rusage(proc, timeout, what=f"{cmd[0]} (log {log})", poll=0.05)
+        return rc, time.time() - t0, cpu
 
 
 def read_fill(data):
@@ -119,26 +117,6 @@ def dpm_case(work, name, fill, t_end, collision_steps, gas_only=False):
     return case
 
 
-def foam_list(path, kind):
-    """Values of an ascii OpenFOAM field file: 'vector' entries '(a b c)' (optionally followed by a
-    cell label, as in lagrangian positions) or 'scalar' entries; internalField only for volFields."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*\d+\s*\(", text)
-    if m:
-        body = text[m.end():]
-    elif re.search(r"internalField\s+uniform", text):
-        v = re.search(r"internalField\s+uniform\s+(\([^)]*\)|[^;]+);", text).group(1)
-        return [tuple(float(x) for x in v.strip("()").split())] if kind == "vector" else [float(v)]
-    else:  # a plain list: "N\n(\n...\n)" or, when short, "N(...)" on one line
-        m = re.search(r"\n(\d+)\s*\(", text)
-        if not m:
-            raise SystemExit(f"{path}: no list")
-        body = text[m.end():]
-    if kind == "vector":
-        return [tuple(float(x) for x in t.split()) for t in re.findall(r"\(([^()]*)\)", body.split("\n)\n")[0])]
-    return [float(x) for x in body.split(")")[0].split()]
-
-
 def particle_sanity(pos, vel):
     """Particles inside the slab, largest overlap (fraction of d), largest speed, mean vy."""
     inside = sum(1 for x, y, _ in pos if 0 <= x <= WIDTH and 0 <= y <= HEIGHT)
@@ -170,7 +148,7 @@ def last_time(case):
 
 def gas_columns(path):
     """Mean gas v_y of each of the 10 cell columns across the width (blockMesh order: x fastest)."""
-    u = foam_list(path, "vector")
+    u = read_field(path).values
     if len(u) != 1600:
         raise SystemExit(f"{path}: {len(u)} cells, not 10 x 160")
     return [statistics.fmean(u[j * 10 + i][1] for j in range(160)) for i in range(10)]
@@ -182,8 +160,8 @@ def dpm_sanity(case, t_end):
     if abs(float(last) - t_end) > 1e-9:
         raise SystemExit(f"{case}: the last time written is {last}, not {t_end}")
     lag = os.path.join(case, last, "lagrangian", "kinematicCloud")
-    pos = [p[:3] for p in foam_list(os.path.join(lag, "positions"), "vector")]
-    vel = [p[:2] for p in foam_list(os.path.join(lag, "U"), "vector")]
+    pos = [xyz for xyz, _ in positions(os.path.join(lag, "positions"))]
+    vel = [p[:2] for p in cloud_field(os.path.join(lag, "U"))]
     s = particle_sanity(pos, vel)
     sub = [int(v) for v in re.findall(r"(\d+) move-collide subCycles", log)]
     nsteps = round(t_end / DT_GAS)
@@ -192,9 +170,9 @@ def dpm_sanity(case, t_end):
     s["sub_min"], s["sub_max"] = min(sub), max(sub)
     s["escaped_outlet"] = int(re.findall(r"Parcel fate: patch outlet \(number, mass\)\s*- escape\s*= (\d+)", log)[-1])
     s["parcels_log"] = int(re.findall(r"Current number of parcels\s*= (\d+)", log)[-1])
-    ug = foam_list(os.path.join(case, last, "U.air"), "vector")
+    ug = read_field(os.path.join(case, last, "U.air")).values
     s["gas_umax"] = max(math.sqrt(sum(c * c for c in u)) for u in ug)
-    s["alpha_min"] = min(foam_list(os.path.join(case, last, "alpha.air"), "scalar"))
+    s["alpha_min"] = min(read_field(os.path.join(case, last, "alpha.air")).values)
     s["gas_columns"] = gas_columns(os.path.join(case, last, "U.air"))
     piter = [int(v) for v in re.findall(r"Solving for p,.*No Iterations (\d+)", log)]
     s["p_iter_per_step"] = sum(piter) / nsteps
@@ -206,7 +184,7 @@ def dpm_sanity(case, t_end):
 
 def gas_sanity(case):
     last = last_time(case)
-    ug = foam_list(os.path.join(case, last, "U.air"), "vector")
+    ug = read_field(os.path.join(case, last, "U.air")).values
     return dict(gas_time=float(last), gas_umax=max(math.sqrt(sum(c * c for c in u)) for u in ug),
                 gas_columns=gas_columns(os.path.join(case, last, "U.air")))
 
@@ -214,16 +192,14 @@ def gas_sanity(case):
 def pcdd_sanity(case):
     dumps = sorted((int(m.group(1)), f) for f in os.listdir(os.path.join(case, "post"))
                    if (m := re.fullmatch(r"riser_(\d+)\.dump", f)))
-    text = open(os.path.join(case, "post", dumps[-1][1])).read().splitlines()
-    cols = text[8].split()[2:]
-    rows = [line.split() for line in text[9:] if line.strip()]
+    frame = read_frame(os.path.join(case, "post", dumps[-1][1]))
+    cols, rows = frame.columns, frame.rows
     ix, iy, iz, ivx, ivy = (cols.index(c) for c in ("x", "y", "z", "vx", "vy"))
     pos = [(float(r[ix]), float(r[iy]), float(r[iz])) for r in rows]
     vel = [(float(r[ivx]), float(r[ivy])) for r in rows]
     s = particle_sanity(pos, vel)
-    flux = [line.split() for line in open(os.path.join(case, "post", "outlet_flux.dat")) if line.strip()
-            and not line.startswith("#")]
-    s["escaped_outlet"] = sum(int(float(r[1])) for r in flux)
+    flux = read_table(os.path.join(case, "post", "outlet_flux.dat"))
+    s["escaped_outlet"] = sum(int(r[1]) for r in flux)
     s["step"] = dumps[-1][0]
     last = last_time(case)
     s["gas_time"] = float(last)

@@ -52,7 +52,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "coupled"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
 import run_bench as rb  # noqa: E402  (bench/coupled's helpers)
+from pcdd import foam  # noqa: E402
 
 SCRIPT = os.path.join(HERE, "in.riser_features")
 WRAP = []  # a command put before LIGGGHTS (count_calls.py: valgrind --tool=callgrind)
@@ -115,20 +117,17 @@ def last_thermo(log):
 
 
 def internal_field(path):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(", text)
-    if not m:
-        raise SystemExit(f"{path}: no nonuniform internalField")
-    n, body = int(m.group(2)), text[m.end():]
-    nums = [float(x) for x in re.findall(r"[-+]?[0-9.]+(?:[eE][-+]?\d+)?", body[:body.index("\n)")])]
-    return nums, n
+    """The numbers of a nonuniform internalField (vectors' components one after the other) and
+    its cell count."""
+    values = foam.internal_field(path)
+    return [x for v in values for x in (v if isinstance(v, tuple) else (v,))], len(values)
 
 
 def gas_fields(case):
-    times = [d for d in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", d) and float(d) > 0]
+    times = foam.time_dirs(case)
     if not times:
         raise SystemExit(f"{case}: no written time")
-    t = max(times, key=float)
+    t = times[-1]
     return {f: internal_field(os.path.join(case, t, f))[0] for f in ("U", "p")}
 
 

@@ -134,9 +134,10 @@ def make_case(work, name, setting, nsteps, seed, coupled):
     return case
 
 
-# Waits for a process and returns (exit code, its CPU seconds): the coupled bench's helper.
-sys.path.insert(0, os.path.join(HERE, "..", "coupled"))
-from run_bench import wait_rusage  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+from pcdd import ReadError, foam, liggghts  # noqa: E402
+from pcdd.proc import wait_rusage  # noqa: E402  (exit code and CPU seconds of a process)
+from pcdd.tables import read_table  # noqa: E402
 
 
 def run_case(case, build, nsteps, coupled, perf=False):
@@ -217,27 +218,16 @@ def parse_log(case, nsteps_gas):
 
 
 def read_field(path, vector):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
-    if not m:
-        m2 = re.search(r"internalField\s+uniform\s+(\([^)]*\)|\S+);", text)
-        if not m2:
-            fail(f"{path}: no internalField")
-        v = m2.group(1).strip("()").split()
-        val = [float(x) for x in v] if vector else float(v[0])
-        return [val] * (NX * NY)
-    body = m.group(2)
-    if vector:
-        vals = [[float(x) for x in t.split()] for t in re.findall(r"\(([^)]*)\)", body)]
-    else:
-        vals = [float(x) for x in body.split()]
-    if len(vals) != NX * NY:
-        fail(f"{path}: {len(vals)} values, expected {NX * NY}")
-    return vals
+    """One value per cell (vectors as lists); a uniform field repeated over the NX x NY cells."""
+    try:
+        values = foam.internal_field(path, NX * NY)
+    except ReadError as e:
+        fail(str(e))
+    return [list(v) for v in values] if vector else values
 
 
 def times(case):
-    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", d) and float(d) > 0), key=float)
+    return foam.time_dirs(case)
 
 
 def gas_outputs(case, nsteps_gas):
@@ -270,14 +260,13 @@ def gas_outputs(case, nsteps_gas):
     pp = os.path.join(case, "postProcessing", "pcddFoam")
     me = os.path.join(pp, "momentumExchange.dat")
     if os.path.exists(me):
-        rows = [[float(v) for v in l.split()] for l in open(me) if l.strip() and not l.startswith("#")]
+        rows = read_table(me)
         last = rows[-1]
         imp, diff, pend = last[13:16], last[16:19], last[19:22]
         out["impulse_y"] = imp[1]
         out["mom_cons"] = max(abs(d - q) for d, q in zip(diff, pend)) / max(abs(v) for v in imp)
     cf = os.path.join(pp, "conservation.dat")
-    rows = [[float(v) for v in l.split()] for l in open(cf) if l.strip() and not l.startswith("#")] \
-        if os.path.exists(cf) else []
+    rows = read_table(cf) if os.path.exists(cf) else []
     if rows:  # none without particles
         out["drag_y_end"] = rows[-1][2]
         out["drag_sum_err"] = max(max(abs(r[1 + i] - r[4 + i]) for i in range(3)) /
@@ -286,26 +275,16 @@ def gas_outputs(case, nsteps_gas):
 
 
 def dem_outputs(case):
-    rows = []
-    for line in open(os.path.join(case, "log.liggghts"), errors="replace"):
-        w = line.split()
-        if len(w) == 10:
-            try:
-                rows.append([float(v) for v in w])
-            except ValueError:
-                pass
+    rows = [[float(v) for v in line.split()]
+            for b in liggghts.thermo_blocks(os.path.join(case, "log.liggghts")) if len(b.header) == 10
+            for line in b.lines]
     if not rows:
         fail(f"{case}/log.liggghts: no thermo lines")
     last = rows[-1]
     dumps = sorted((f for f in os.listdir(os.path.join(case, "post")) if f.endswith(".dump")),
                    key=lambda f: int(re.findall(r"\d+", f)[-1]))
-    parts = {}
-    with open(os.path.join(case, "post", dumps[-1])) as f:
-        lines = f.read().splitlines()
-    i = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS")))
-    for l in lines[i + 1:]:
-        w = l.split()
-        parts[int(w[0])] = (float(w[5]), float(w[6]))
+    parts = {i: (r[4], r[5]) for i, r in
+             liggghts.read_frame(os.path.join(case, "post", dumps[-1])).by_id().items()}
     return {"ke": last[3], "eps_mean": last[4], "vy_mean": last[5], "vel": parts}
 
 
