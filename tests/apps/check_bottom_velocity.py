@@ -13,8 +13,10 @@ import re
 import shutil
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
-STATS, PLOT, WORK = sys.argv[1:4]
+STATS, PLOT, WORK = positional(__doc__, "PCDD_RISER_STATS", "PLOT_RISER_STATS_PY", "WORKDIR")
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 R, DT = 27e-6, 2.5e-7

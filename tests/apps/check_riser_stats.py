@@ -10,8 +10,10 @@ import math
 import os
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
-exe, out = sys.argv[1], sys.argv[2]
+exe, out = positional(__doc__, "PCDD_RISER_STATS", "WORKDIR")
 os.makedirs(out, exist_ok=True)
 r = 27e-6
 W, dy = 2.5e-3, 0.25e-3

@@ -29,13 +29,15 @@ import subprocess
 import sys
 import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.proc import STARTED  # noqa: E402
 from pcdd.checks import edit, fail  # noqa: E402
 from pcdd.liggghts import thermo_blocks  # noqa: E402
 from pcdd.tables import read_table  # noqa: E402
 
-TUTORIAL, MAKE, WORK, FOAM, LMP = sys.argv[1:6]
-SCHEME = sys.argv[6] if len(sys.argv) > 6 else "sequential"
+TUTORIAL, MAKE, WORK, FOAM, LMP, SCHEME = positional(
+    __doc__, "TUTORIAL", "MAKE_PARTICLES", "WORKDIR", "PCDDFOAM", "PCDD_LIGGGHTS", "SCHEME?")
+SCHEME = SCHEME or "sequential"
 N = int(os.environ.get("PCDD_MPI_RISER_PARTICLES", 1000))
 NSTEPS = int(os.environ.get("PCDD_MPI_RISER_STEPS", 4000))  # DEM steps of 2.5e-7 s
 THERMO = 200

@@ -37,9 +37,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.foam import cloud_field, positions, read_field, time_dirs  # noqa: E402
 
-REPO, WORK = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+REPO, WORK = (os.path.abspath(a) for a in positional(__doc__, "REPO", "WORKDIR"))
 os.makedirs(WORK, exist_ok=True)
 HERE = os.path.join(REPO, "tests", "drag-comparison", "dpmfoam")
 BETA_TOOL = os.environ["PCDD_DRAG_BETA"]

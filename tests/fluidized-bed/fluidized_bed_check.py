@@ -11,15 +11,16 @@ import os
 import shutil
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
 REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 WALL_LIMIT = 140   # [s] whole run; each program also has its own timeout inside Allrun
 
 
 def main():
-    if len(sys.argv) != 6:
-        sys.exit(__doc__)
-    case, work, foam, lmp, wen_yu = sys.argv[1:]
+    case, work, foam, lmp, wen_yu = positional(__doc__, "CASE", "WORK", "PCDDFOAM", "PCDD_LIGGGHTS",
+                                               "WEN_YU")
     dst = os.path.join(work, os.path.basename(os.path.normpath(case)))
     shutil.rmtree(dst, ignore_errors=True)
     os.makedirs(work, exist_ok=True)

@@ -6,8 +6,11 @@ usage: bad_input_check.py PCDD_LIGGGHTS INPUT WORKDIR "FIX COMMAND" "EXPECTED TE
 import os
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
-exe, script, work, fixline, expected = sys.argv[1:6]
+exe, script, work, fixline, expected = positional(
+    __doc__, "PCDD_LIGGGHTS", "INPUT", "WORKDIR", "FIX_COMMAND", "EXPECTED_TEXT")
 os.makedirs(work, exist_ok=True)
 proc = subprocess.run(["timeout", "60", exe, "-in", script, "-log", "log.liggghts", "-var",
                        "fixline", fixline], cwd=work, stdout=subprocess.PIPE,

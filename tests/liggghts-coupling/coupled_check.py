@@ -12,13 +12,15 @@ import signal
 import subprocess
 import sys
 import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coupled_runs  # noqa: E402  (socket folder, background processes killed at exit)
 from coupled_runs import STARTED, fail, thermo_rows  # noqa: E402
 
-MODE, LMP, PEER, INPUTS, WORK = sys.argv[1:6]
-EXTRA = sys.argv[6] if len(sys.argv) > 6 else None
+MODE, LMP, PEER, INPUTS, WORK, EXTRA = positional(
+    __doc__, "MODE", "PCDD_LIGGGHTS", "PEER", "INPUTS", "WORKDIR", "SETTLING_REFERENCE_OR_LIGGGHTS?")
 os.makedirs(WORK, exist_ok=True)
 SOCKDIR = coupled_runs.SOCKDIR
 

@@ -16,10 +16,11 @@ import subprocess
 import sys
 import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.checks import fail  # noqa: E402
 from pcdd.liggghts import read_frame, thermo_blocks  # noqa: E402
 
-MODE, LMP, INPUTS, WORK = sys.argv[1:5]
+MODE, LMP, INPUTS, WORK, PEER = positional(__doc__, "MODE", "PCDD_LIGGGHTS", "INPUTS", "WORKDIR", "PEER?")
 os.makedirs(WORK, exist_ok=True)
 N0, D, RHO, DT, EVERY, NSTEPS = 750, 54e-6, 930.0, 1e-6, 50, 6000
 AREA = 2.5e-3 * 54e-6  # x width * slab thickness
@@ -40,7 +41,7 @@ if MODE == "coupled":
     atexit.register(shutil.rmtree, sockdir, True)
     sock = os.path.join(sockdir, "gas.sock")
     peer_out = open(os.path.join(WORK, "peer.out"), "w")
-    peer = subprocess.Popen([sys.argv[5], "--endpoint", "unix:" + sock, "--dt-cfd", "1e-5",
+    peer = subprocess.Popen([PEER, "--endpoint", "unix:" + sock, "--dt-cfd", "1e-5",
                              "--steps", str(NSTEPS // 10), "--gas-velocity", "0", "3", "0",
                              "--connect-timeout", "20", "--read-timeout", "20", "--report",
                              os.path.join(WORK, "peer.report")],

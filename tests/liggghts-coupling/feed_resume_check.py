@@ -14,10 +14,11 @@ import shutil
 import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.checks import fail  # noqa: E402
 from pcdd.liggghts import thermo_blocks  # noqa: E402
 
-LMP, INPUTS, WORK = sys.argv[1:4]
+LMP, INPUTS, WORK = positional(__doc__, "PCDD_LIGGGHTS", "INPUTS", "WORKDIR")
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 N0, NSTEPS1, DT1, DT2, EVERY1, EVERY2 = 750, 3000, 1e-6, 2e-6, 50, 25

@@ -26,10 +26,11 @@ import shutil
 import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.checks import fail  # noqa: E402
 from pcdd.liggghts import dump_frames, read_frame, thermo_rows  # noqa: E402
 
-MODE, LMP, INPUTS, WORK = sys.argv[1:5]
+MODE, LMP, INPUTS, WORK = positional(__doc__, "MODE", "PCDD_LIGGGHTS", "INPUTS", "WORKDIR")
 shutil.rmtree(WORK, ignore_errors=True)
 os.makedirs(WORK)
 N0, D, RHO, DT, EVERY, NHALF = 750, 54e-6, 930.0, 1e-6, 50, 1500

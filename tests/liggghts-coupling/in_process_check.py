@@ -17,12 +17,14 @@ usage: in_process_check.py MODE IN_PROCESS_GAS INPUTS WORKDIR [PCDD_LIGGGHTS PEE
 import math
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
 from coupled_runs import (errors, fail, finish_peer, lammps_args, report, run, start_peer,
                           thermo_lines)
 
-MODE, GAS, INPUTS, WORK = sys.argv[1:5]
-LMP, PEER = (sys.argv[5], sys.argv[6]) if len(sys.argv) > 6 else (None, None)
+MODE, GAS, INPUTS, WORK, LMP, PEER = positional(
+    __doc__, "MODE", "IN_PROCESS_GAS", "INPUTS", "WORKDIR", "PCDD_LIGGGHTS?", "PEER?")
 os.makedirs(WORK, exist_ok=True)
 PARTICLES = os.path.join(INPUTS, "in.coupled_particles")
 

@@ -14,21 +14,26 @@ velocity after read_restart must use the stored values for the other 63 only.
 
 usage: restart_check.py socket PCDD_LIGGGHTS PEER INPUTS WORKDIR [damped]
        restart_check.py inprocess IN_PROCESS_GAS INPUTS WORKDIR [damped]"""
+import argparse
 import os
-import sys
 
 from coupled_runs import (fail, finish_peer, lammps_args, run, start_peer, thermo_lines)
 
-TRANSPORT = sys.argv[1]
+_ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+_transport = _ap.add_subparsers(dest="transport", required=True, metavar="TRANSPORT")
+_socket = _transport.add_parser("socket", help="pcdd-liggghts against the peer over a socket")
+_inprocess = _transport.add_parser("inprocess", help="the in-process gas program runs the DEM")
+for _p, _first in ((_socket, ["PCDD_LIGGGHTS", "PEER"]), (_inprocess, ["IN_PROCESS_GAS"])):
+    for _name in _first + ["INPUTS", "WORKDIR"]:
+        _p.add_argument(_name)
+    _p.add_argument("variant", nargs="?", choices=["damped"], help="damped contacts at the restart step")
+_a = _ap.parse_args()
+TRANSPORT, INPUTS, WORK = _a.transport, _a.INPUTS, _a.WORKDIR
 if TRANSPORT == "socket":
-    LMP, PEER, INPUTS, WORK = sys.argv[2:6]
-    VARIANT = sys.argv[6:7]
+    LMP, PEER = _a.PCDD_LIGGGHTS, _a.PEER
 else:
-    GAS, INPUTS, WORK = sys.argv[2:5]
-    VARIANT = sys.argv[5:6]
-DAMPED = VARIANT == ["damped"]
-if VARIANT and not DAMPED:
-    fail(f"unknown variant {VARIANT[0]!r} (expected: damped)")
+    GAS = _a.IN_PROCESS_GAS
+DAMPED = _a.variant == "damped"
 os.makedirs(WORK, exist_ok=True)
 SCRIPT = os.path.join(INPUTS, "in.restart_bed")
 DT, N_PER_COUPLING, N_TOTAL = 2.5e-7, 8, 800

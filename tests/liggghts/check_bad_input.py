@@ -8,13 +8,17 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 
 
 def main():
-    exe, script, workdir, fixline, expected = sys.argv[1:6]
+    exe, script, workdir, fixline, expected, extras = positional(
+        __doc__, "EXE", "INPUT", "WORKDIR", "FIX_COMMAND", "EXPECTED_TEXT", "VAR=VALUE...")
     variables = {"fixline": fixline, "skin": "5e-6", "bz": "f",
                  "pre": "fix hA all property/global hamakerConstant peratomtypepair 1 1e-20"}
-    for extra in sys.argv[6:]:
+    for extra in extras:
+        if "=" not in extra:
+            lr.fail(f"argument '{extra}' is not var=value")
         key, value = extra.split("=", 1)
         variables[key] = value
     rc, out = lr.run(exe, script, workdir, variables, check=False)

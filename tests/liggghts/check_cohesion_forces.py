@@ -19,6 +19,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
@@ -73,7 +74,7 @@ def rel(a, b, scale):
 
 
 def main():
-    exe, inputs, workdir = sys.argv[1:4]
+    exe, inputs, workdir = positional(__doc__, "EXE", "INPUTS", "WORKDIR")
     os.makedirs(workdir, exist_ok=True)
     data = os.path.join(workdir, "bed.data")
     # 1000 spheres in 2.5 mm x 3 mm (2D solid area fraction 0.31): many pairs within s_max

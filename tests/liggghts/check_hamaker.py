@@ -26,6 +26,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 
 R, RHO, K, H0 = 27e-6, 930.0, 10.0, 0.4e-9
 MASS = RHO * 4.0 / 3.0 * math.pi * R ** 3
@@ -33,7 +34,7 @@ A, S_MAX = 1e-19, 2e-6
 
 
 def main():
-    mode, exe, inputs, workdir = sys.argv[1:5]
+    mode, exe, inputs, workdir = positional(__doc__, "MODE", "EXE", "INPUTS", "WORKDIR")
     wall = mode.endswith("wall")
     mesh = mode.endswith("meshwall")
     script = os.path.join(inputs, "in.sphere_mesh_wall" if mesh else

@@ -27,6 +27,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
@@ -60,7 +61,7 @@ BED_FILL = RISER["n"] * math.pi * D ** 3 / 6.0 / (RISER["width"] * RISER["height
 
 
 def main():
-    mode, exe, inputs, workdir = sys.argv[1:5]
+    mode, exe, inputs, workdir, checker = positional(__doc__, "MODE", "EXE", "INPUTS", "WORKDIR", "CHECKER?")
     os.makedirs(workdir, exist_ok=True)
     if mode in ("lattice2d", "lattice3d"):
         a = 1.2 * D
@@ -89,7 +90,8 @@ def main():
             lr.fail("epsilon_i differs from the lattice's exact porosity")
         print("PASS")
     elif mode == "core":
-        checker = sys.argv[5]
+        if checker is None:
+            lr.fail(f"mode {mode} needs the CHECKER (porosity_checker) argument")
         rows, lam = run_bed(exe, inputs, workdir, 1, BED_PORO)
         proc = subprocess.run([checker, os.path.join(workdir, "eps.dump"), "--dim", "2", "--normal", "2",
                                "--h", repr(H), "--thickness", repr(D), "--fill", repr(BED_FILL),
@@ -99,7 +101,8 @@ def main():
         print(proc.stdout)
         sys.exit(proc.returncode)
     elif mode == "core_group":
-        checker = sys.argv[5]
+        if checker is None:
+            lr.fail(f"mode {mode} needs the CHECKER (porosity_checker) argument")
         poro = (f"h {H!r} dim 2 normal z thickness {D!r} lambda 1.0 "
                 f"wall xplane 0.0 wall xplane {RISER['width']!r}")
         rows, _ = run_bed(exe, inputs, workdir, 1, poro, groupids=5000)

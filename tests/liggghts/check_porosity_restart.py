@@ -27,6 +27,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
@@ -42,7 +43,7 @@ def lambda_and_clamps(workdir, fixid):
 
 
 def main():
-    exe, inputs, workdir = sys.argv[1:4]
+    exe, inputs, workdir = positional(__doc__, "EXE", "INPUTS", "WORKDIR")
     os.makedirs(workdir, exist_ok=True)
     data = os.path.join(workdir, "bed.data")
     subprocess.run([sys.executable, MAKE_PARTICLES, "randomslab", data, "800", "1.5e-3", "4.0e-3",

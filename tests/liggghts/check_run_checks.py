@@ -34,6 +34,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 
 D, RHO, H0 = 54e-6, 930.0, 0.4e-9
 BOX = (1e-3, 1e-3)  # x, y extent; slab thickness T = D (z from -2.7e-5 to 2.7e-5)
@@ -73,7 +74,7 @@ def run(workdir, name, **over):
     v = dict(dt=1e-7, d=D, rho=RHO, A=1e-20, vx=0.0, x1=5e-4, x2=5e-4, x3=5e-4,
              fix1="", fix2="", extra="", nsteps=10, zhalf=2.7e-5)
     v.update(over)
-    rc, out = lr.run(sys.argv[2], os.path.join(sys.argv[3], "in.run_checks"),
+    rc, out = lr.run(EXE, os.path.join(INPUTS, "in.run_checks"),
                      os.path.join(workdir, name + NP_SUFFIX), v, nprocs=NPROCS, check=False)
     errors = [l for l in out.splitlines() if l.startswith("ERROR")]
     warnings = [l for l in out.splitlines() if l.startswith("WARNING")]
@@ -160,7 +161,7 @@ def lost_mode(mode, work):
         # A box 0.4 mm high (LIGGGHTS' insertion finds no volume in a one-diameter slab).
         rc, out, e, w = run(work, mode, A=0.0, nsteps=200, zhalf=2e-4,
                             fix1="fix eps all porosity/kernel h 1.35e-4 lambda 1",
-                            fix2=ins, extra="include " + os.path.abspath(os.path.join(sys.argv[3], "in.run_checks_insert")))
+                            fix2=ins, extra="include " + os.path.abspath(os.path.join(INPUTS, "in.run_checks_insert")))
         atoms = re.findall(r"^\s*(\d+)\s+(\d+)\s", out, re.M)
         counts = [int(a[1]) for a in atoms]
         print(f"exit {rc}; atom counts {counts[:1]} .. {counts[-1:]}; warnings {w}")
@@ -215,12 +216,13 @@ def range_mode(mode, work):
     print("PASS")
 
 
-NP_SUFFIX = "_np2" if sys.argv[1].endswith("_np2") else ""
+MODE_ARG, EXE, INPUTS, WORKDIR = positional(__doc__, "MODE", "EXE", "INPUTS", "WORKDIR")
+NP_SUFFIX = "_np2" if MODE_ARG.endswith("_np2") else ""
 NPROCS = 2 if NP_SUFFIX else 1
 
 
 def main():
-    mode, work = sys.argv[1].removesuffix("_np2"), sys.argv[4]
+    mode, work = MODE_ARG.removesuffix("_np2"), WORKDIR
     if mode.startswith("vdw"):
         vdw_mode(mode, work)
     elif mode.startswith("lost"):

@@ -8,11 +8,12 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 
 
 def main():
-    stock_exe, pcdd_exe, stock_input, workdir = sys.argv[1:5]
-    rest = sys.argv[5:]
+    stock_exe, pcdd_exe, stock_input, workdir, rest = positional(
+        __doc__, "STOCK_EXE", "PCDD_EXE", "STOCK_INPUT", "WORKDIR", "[PCDD_INPUT] [VAR=VALUE]...")
     variables = dict(a.split("=", 1) for a in rest if "=" in a)
     others = [a for a in rest if "=" not in a]
     pcdd_input = others[0] if others else stock_input

@@ -19,10 +19,12 @@ import subprocess
 import sys
 import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.proc import STARTED  # noqa: E402
 from pcdd.checks import edit, fail  # noqa: E402
 
-MODE, TUTORIAL, WORK, FOAM, LMP, REF = sys.argv[1:7]
+MODE, TUTORIAL, WORK, FOAM, LMP, REF = positional(
+    __doc__, "MODE", "TUTORIAL", "WORKDIR", "PCDDFOAM", "PCDD_LIGGGHTS", "SETTLING_REFERENCE")
 
 
 def fresh_case(name):

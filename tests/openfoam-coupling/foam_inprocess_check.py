@@ -18,12 +18,14 @@ import subprocess
 import sys
 import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.proc import STARTED  # noqa: E402
 from pcdd.checks import edit, fail  # noqa: E402
 from pcdd.liggghts import read_frame, thermo_blocks  # noqa: E402
 from pcdd.tables import read_table  # noqa: E402
 
-MODE, TUTORIAL, WORK, FOAM, LMP, MAKE = sys.argv[1:7]
+MODE, TUTORIAL, WORK, FOAM, LMP, MAKE = positional(
+    __doc__, "MODE", "TUTORIAL", "WORKDIR", "PCDDFOAM", "PCDD_LIGGGHTS", "MAKE_PARTICLES")
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 N_PARTICLES = 300
 DEM_DT = 2.5e-7          # 8 DEM steps per gas step of 2e-6 s (the tutorial's)

@@ -6,6 +6,8 @@ import os
 import shutil
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 
 BAD = [
     ("PCDD_RISER_FRICTION", "-0.3"),
@@ -24,7 +26,8 @@ BAD = [
 
 
 def main():
-    tutorial, work, foam, lmp, stats, demo = sys.argv[1:7]
+    tutorial, work, foam, lmp, stats, demo = positional(
+        __doc__, "TUTORIAL", "WORKDIR", "FOAM", "LIGGGHTS", "STATS", "DEMO")
     case = os.path.join(work, "microRiser")
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(tutorial, case)

@@ -128,6 +128,18 @@ class Tables(unittest.TestCase):
             tables.read_table(data("log.thermo"))
 
 
+class Cli(unittest.TestCase):
+    def test_positional(self):
+        from pcdd.cli import positional
+        self.assertEqual(positional("doc", "A", "B?", argv=["x"]), ["x", None])
+        self.assertEqual(positional("doc", "A", "REST...", argv=["x", "-", "-1e-3", "k=v"]),
+                         ["x", ["-", "-1e-3", "k=v"]])
+        with self.assertRaises(SystemExit):
+            positional("doc", "A", "B", argv=["x"])          # B missing
+        with self.assertRaises(SystemExit):
+            positional("doc", "A", argv=["x", "y"])          # one too many
+
+
 class Checks(unittest.TestCase):
     def test_edit(self):
         with tempfile.TemporaryDirectory() as d:

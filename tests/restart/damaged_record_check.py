@@ -26,6 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 LIGGGHTS_TESTS = os.path.join(HERE, "..", "liggghts")
 sys.path.insert(0, LIGGGHTS_TESTS)
 import liggghts_run as lr  # noqa: E402
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from pcdd.checks import fail  # noqa: E402
 from pcdd.liggghts import read_frame  # noqa: E402
@@ -37,7 +38,7 @@ STEPS = 16
 
 
 def main():
-    exe, inputs, workdir = sys.argv[1:4]
+    exe, inputs, workdir = positional(__doc__, "EXE", "INPUTS", "WORKDIR")
     inputs = os.path.join(LIGGGHTS_TESTS, "inputs") if inputs == "-" else inputs
     shutil.rmtree(workdir, ignore_errors=True)
     os.makedirs(workdir)

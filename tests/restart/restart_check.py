@@ -29,15 +29,15 @@ import subprocess
 import sys
 import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.proc import STARTED  # noqa: E402
 from pcdd.checks import fail  # noqa: E402
 from pcdd.liggghts import thermo_blocks_in  # noqa: E402
 
-if len(sys.argv) != 9:
-    print(__doc__)
-    sys.exit(2)
-TRANSPORT, PORO, CONTACTS = sys.argv[1:4]
-CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in sys.argv[4:9])
+_args = positional(__doc__, "TRANSPORT", "PORO_SOURCE", "CONTACTS", "CASE", "DEM_INPUT", "WORKDIR",
+                   "PCDDFOAM", "PCDD_LIGGGHTS")
+TRANSPORT, PORO, CONTACTS = _args[:3]
+CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in _args[3:])
 SCHEME = "concurrent" if TRANSPORT == "concurrent" else "sequential"
 if TRANSPORT == "concurrent":
     TRANSPORT = "socket"

@@ -9,9 +9,10 @@ import shutil
 import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
 from pcdd.checks import fail  # noqa: E402
 
-CASE, WORK, FOAM = (os.path.abspath(a) for a in sys.argv[1:4])
+CASE, WORK, FOAM = (os.path.abspath(a) for a in positional(__doc__, "CASE", "WORKDIR", "PCDDFOAM"))
 
 
 case = os.path.join(WORK, "missing_alpha")

@@ -20,15 +20,16 @@ TRANSPORT: socket | inprocess
 The legs are run by restart_check.py's helpers (prepare, run_leg), imported from it."""
 import os
 import re
-import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-if len(sys.argv) != 7 or sys.argv[1] not in ("socket", "inprocess"):
-    print(__doc__)
-    sys.exit(2)
-TRANSPORT = sys.argv[1]
+sys.path.insert(0, os.path.join(HERE, "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
+
+TRANSPORT = positional(__doc__, "TRANSPORT", "CASE", "DEM_INPUT", "WORKDIR", "PCDDFOAM", "PCDD_LIGGGHTS")[0]
+if TRANSPORT not in ("socket", "inprocess"):
+    sys.exit(f"start_time_check.py: TRANSPORT is '{TRANSPORT}', expected socket or inprocess")
 WALL_LIMIT = 10.0  # [s] both sides must have stopped within this of the leg's start
 
 

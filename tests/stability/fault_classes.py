@@ -11,8 +11,8 @@ expected"; it cannot tell those four apart (see the test's log).
 
 usage: fault_classes.py --regex    prints the ctest -R regex of every class
 Used by render_table.py --faults JUNIT.xml."""
+import argparse
 import re
-import sys
 
 # (class, the inputs it covers, ctest name patterns: plain regexes without groups, so that
 # their alternation is a regex ctest -R understands too)
@@ -73,7 +73,8 @@ def classify(name):
 
 
 if __name__ == "__main__":
-    if sys.argv[1:] == ["--regex"]:
-        print(regex())
-    else:
-        sys.exit(__doc__)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--regex", action="store_true", required=True,
+                    help="print the ctest -R regular expression of every fault and bad-input test")
+    ap.parse_args()
+    print(regex())

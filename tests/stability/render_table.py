@@ -7,6 +7,7 @@ Every row comes from a results file (RESULTS_DIR/GROUP.json); the text around th
 what the groups test and how. With --faults, the census of the bad-input and fault ctests
 (fault_classes.py) from ctest's JUnit output of a run of them, and the figures for the compass
 (issue 13). Exit status 1 if a group's file is missing."""
+import argparse
 import json
 import os
 import sys
@@ -118,13 +119,12 @@ def census_lines(counts, stability_runs, stability_stops, stability_failed):
 
 
 def main():
-    args = sys.argv[1:]
-    junit = None
-    if "--faults" in args:
-        i = args.index("--faults")
-        junit = args[i + 1]
-        del args[i:i + 2]
-    results, out = args[0], args[1]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", metavar="RESULTS_DIR", help="the GROUP.json files of stability_matrix.py")
+    ap.add_argument("out", metavar="OUTPUT.md")
+    ap.add_argument("--faults", metavar="JUNIT.xml", help="ctest's JUnit output of the fault ctests")
+    a = ap.parse_intermixed_args()
+    results, out, junit = a.results, a.out, a.faults
     data = {}
     missing = []
     for g, _, _ in GROUPS:

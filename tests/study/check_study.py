@@ -19,7 +19,11 @@ import shutil
 import subprocess
 import sys
 
-MODE, REPO, WORK = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
+
+MODE, REPO, WORK = positional(__doc__, "MODE", "REPO", "WORKDIR")
+REPO, WORK = os.path.abspath(REPO), os.path.abspath(WORK)
 RUNNER = os.path.join(REPO, "tools", "study", "pcdd_study.py")
 sys.path.insert(0, os.path.join(REPO, "tools", "study"))
 failures = []

@@ -8,9 +8,9 @@ dense regions and bottom solids fraction per variant, the reference and the nois
 OUT_DIR/regime_axial.png (the axial porosity of each variant against the reference and the
 noise run) and prints the markdown table of the same numbers. When the study kept its run
 folders (--keep), OUT_DIR/regime_flux.png adds each run's outlet flux in 10 ms windows."""
+import argparse
 import json
 import os
-import sys
 
 import matplotlib
 
@@ -62,7 +62,13 @@ def flux_windows(folder, window=0.01):
 
 
 def main():
-    study, out = sys.argv[1], sys.argv[2]
+    ap = argparse.ArgumentParser(description=__doc__.split("usage:")[0],
+                                 epilog=__doc__.split("OUT_DIR\n", 1)[1],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study", metavar="STUDY_DIR", help="the study's --out folder (results.json)")
+    ap.add_argument("out", metavar="OUT_DIR", help="where the figures go")
+    a = ap.parse_args()
+    study, out = a.study, a.out
     os.makedirs(out, exist_ok=True)
     recs = [r for r in json.load(open(os.path.join(study, "results.json")))["variants"]
             if r.get("observables")]
