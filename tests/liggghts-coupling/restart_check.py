@@ -18,6 +18,7 @@ import argparse
 import os
 
 from coupled_runs import (fail, finish_peer, lammps_args, run, start_peer, thermo_lines)
+from pcdd.liggghts import dump_frames  # noqa: E402  (python/ is on the path through coupled_runs)
 
 _ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 _transport = _ap.add_subparsers(dest="transport", required=True, metavar="TRANSPORT")
@@ -70,12 +71,10 @@ def part(name, which, nsteps, restartfile, extra=None):
 
 def final_state(name):
     """The dump snapshot of the last step: list of lines (id type x y z vx vy vz omega)."""
-    with open(os.path.join(WORK, name + ".dump")) as f:
-        lines = f.read().splitlines()
-    last = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
-    if int(lines[last + 1]) != N_TOTAL:
-        fail(f"{name}.dump: last snapshot at step {lines[last + 1]}, expected {N_TOTAL}")
-    return lines[last + 9:]
+    last = dump_frames(os.path.join(WORK, name + ".dump"))[-1]
+    if last.step != N_TOTAL:
+        fail(f"{name}.dump: last snapshot at step {last.step}, expected {N_TOTAL}")
+    return [" ".join(row) for row in last.rows]
 
 
 def compare(label, a, b):
