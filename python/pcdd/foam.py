@@ -27,9 +27,9 @@ def _value(text, path):
         raise ReadError(f"{path}: '{text[:40]}' is not a number or a vector") from None
 
 
-def _items(kind, n, body, path):
+def _items(kind, n, body, path, what="the list"):
     """The n entries of a list body that starts just after its opening '(' ('{' for the compact
-    form N{value} of a list whose entries are all equal)."""
+    form N{value} of a list whose entries are all equal); `what` names the list in errors."""
     if body[:1] == "{":
         end = body.find("}")
         if end < 0:
@@ -59,7 +59,7 @@ def _items(kind, n, body, path):
         if not re.match(r"\s*\)", body[pos:]):
             raise ReadError(f"{path}: the {kind} list does not close after {len(vals)} entries")
     if len(vals) != n:
-        raise ReadError(f"{path}: the list announces {n} {kind}s, {len(vals)} read")
+        raise ReadError(f"{path}: {what} announces {n} {kind}s, {len(vals)} read")
     return vals
 
 
@@ -71,7 +71,7 @@ def _text(path):
         raise ReadError(f"cannot read {path}: {e.strerror}") from None
     fmt = re.search(r"\bformat\s+(\w+)\s*;", text)
     if fmt and fmt.group(1) != "ascii":
-        raise ReadError(f"{path} is in '{fmt.group(1)}' format; only ascii files are read "
+        raise ReadError(f"{path} is in '{fmt.group(1)}' format; only ascii fields are read "
                         "(writeFormat ascii in system/controlDict)")
     return text
 
@@ -94,7 +94,7 @@ def read_field(path):
         raise ReadError(f"{path}: internalField is neither 'uniform ...' nor "
                         "'nonuniform List<T> N (...)'")
     body = rest[nu.end() - 1:] if nu.group(3) == "{" else rest[nu.end():]
-    return Field(nu.group(1), False, _items(nu.group(1), int(nu.group(2)), body, path))
+    return Field(nu.group(1), False, _items(nu.group(1), int(nu.group(2)), body, path, "internalField"))
 
 
 def internal_field(path, ncells=None):

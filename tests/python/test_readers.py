@@ -91,7 +91,7 @@ class Foam(unittest.TestCase):
     def test_errors_name_the_file(self):
         with self.assertRaisesRegex(ReadError, "binary.*'binary' format"):
             foam.read_field(data("binary"))
-        with self.assertRaisesRegex(ReadError, "missing: the list announces 4 scalars, 3 read"):
+        with self.assertRaisesRegex(ReadError, "missing: internalField announces 4 scalars, 3 read"):
             foam.read_field(data("missing"))
         with self.assertRaisesRegex(ReadError, "p: 4 values, expected 5"):
             foam.internal_field(data("p"), ncells=5)
@@ -100,7 +100,7 @@ class Foam(unittest.TestCase):
 
     def test_short_vector_list_before_a_patch_list(self):
         # 3 announced, 2 given: the patch's (9 9 9) after the list is not an entry of it
-        with self.assertRaisesRegex(ReadError, "shortU: the list announces 3 vectors, 2 read"):
+        with self.assertRaisesRegex(ReadError, "shortU: internalField announces 3 vectors, 2 read"):
             foam.read_field(data("shortU"))
 
     def test_cloud(self):
