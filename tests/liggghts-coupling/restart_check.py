@@ -14,21 +14,27 @@ velocity after read_restart must use the stored values for the other 63 only.
 
 usage: restart_check.py socket PCDD_LIGGGHTS PEER INPUTS WORKDIR [damped]
        restart_check.py inprocess IN_PROCESS_GAS INPUTS WORKDIR [damped]"""
+import argparse
 import os
-import sys
 
 from coupled_runs import (fail, finish_peer, lammps_args, run, start_peer, thermo_lines)
+from pcdd.liggghts import dump_frames  # noqa: E402  (python/ is on the path through coupled_runs)
 
-TRANSPORT = sys.argv[1]
+_ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+_transport = _ap.add_subparsers(dest="transport", required=True, metavar="TRANSPORT")
+_socket = _transport.add_parser("socket", help="pcdd-liggghts against the peer over a socket")
+_inprocess = _transport.add_parser("inprocess", help="the in-process gas program runs the DEM")
+for _p, _first in ((_socket, ["PCDD_LIGGGHTS", "PEER"]), (_inprocess, ["IN_PROCESS_GAS"])):
+    for _name in _first + ["INPUTS", "WORKDIR"]:
+        _p.add_argument(_name)
+    _p.add_argument("variant", nargs="?", choices=["damped"], help="damped contacts at the restart step")
+_a = _ap.parse_args()
+TRANSPORT, INPUTS, WORK = _a.transport, _a.INPUTS, _a.WORKDIR
 if TRANSPORT == "socket":
-    LMP, PEER, INPUTS, WORK = sys.argv[2:6]
-    VARIANT = sys.argv[6:7]
+    LMP, PEER = _a.PCDD_LIGGGHTS, _a.PEER
 else:
-    GAS, INPUTS, WORK = sys.argv[2:5]
-    VARIANT = sys.argv[5:6]
-DAMPED = VARIANT == ["damped"]
-if VARIANT and not DAMPED:
-    fail(f"unknown variant {VARIANT[0]!r} (expected: damped)")
+    GAS = _a.IN_PROCESS_GAS
+DAMPED = _a.variant == "damped"
 os.makedirs(WORK, exist_ok=True)
 SCRIPT = os.path.join(INPUTS, "in.restart_bed")
 DT, N_PER_COUPLING, N_TOTAL = 2.5e-7, 8, 800
@@ -65,12 +71,10 @@ def part(name, which, nsteps, restartfile, extra=None):
 
 def final_state(name):
     """The dump snapshot of the last step: list of lines (id type x y z vx vy vz omega)."""
-    with open(os.path.join(WORK, name + ".dump")) as f:
-        lines = f.read().splitlines()
-    last = max(i for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP"))
-    if int(lines[last + 1]) != N_TOTAL:
-        fail(f"{name}.dump: last snapshot at step {lines[last + 1]}, expected {N_TOTAL}")
-    return lines[last + 9:]
+    last = dump_frames(os.path.join(WORK, name + ".dump"))[-1]
+    if last.step != N_TOTAL:
+        fail(f"{name}.dump: last snapshot at step {last.step}, expected {N_TOTAL}")
+    return [" ".join(row) for row in last.rows]
 
 
 def compare(label, a, b):

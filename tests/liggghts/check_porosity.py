@@ -29,6 +29,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import liggghts_run as lr
+from pcdd.cli import positional  # noqa: E402 (python/ is on the path through liggghts_run)
+from pcdd.liggghts import read_frame  # noqa: E402 (python/ is on the path through liggghts_run)
 
 MAKE_PARTICLES = os.path.join(HERE, "..", "..", "liggghts-plugin", "tools", "make_particles.py")
 D = 54e-6
@@ -41,19 +43,6 @@ def make(mode, path, *args):
                    + [str(a) for a in args], check=True)
 
 
-def read_dump(path):
-    rows = {}
-    with open(path) as f:
-        lines = f.read().splitlines()
-    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
-    for l in lines[start:]:
-        if l.startswith("ITEM:"):
-            break
-        w = l.split()
-        rows[int(w[0])] = [float(v) for v in w[1:]]
-    return rows
-
-
 def run_bed(exe, inputs, workdir, nprocs, poro, groupids=0):
     os.makedirs(workdir, exist_ok=True)
     data = os.path.join(workdir, "bed.data")
@@ -63,7 +52,7 @@ def run_bed(exe, inputs, workdir, nprocs, poro, groupids=0):
            variables=dict(data="bed.data", bx="f", by="f", bz="f", skin=5e-6, dumpfile="eps.dump",
                           poro=poro, groupids=groupids))
     header, rows = lr.thermo_table(os.path.join(workdir, "log.liggghts"))
-    return read_dump(os.path.join(workdir, "eps.dump")), rows[0][header.index("eps[1]")]
+    return read_frame(os.path.join(workdir, "eps.dump")).by_id(), rows[0][header.index("eps[1]")]
 
 
 # lambda calibrated on the bed's filling ratio, which the plugin takes from the box
@@ -74,7 +63,9 @@ BED_FILL = RISER["n"] * math.pi * D ** 3 / 6.0 / (RISER["width"] * RISER["height
 
 
 def main():
-    mode, exe, inputs, workdir = sys.argv[1:5]
+    # EXTRA: core and core_group: CHECKER [KERNEL]; mpi: [KERNEL].
+    mode, exe, inputs, workdir, extra = positional(__doc__, "MODE", "EXE", "INPUTS", "WORKDIR", "EXTRA...")
+    checker = extra[0] if extra else None
     os.makedirs(workdir, exist_ok=True)
     if mode in ("lattice2d", "lattice3d"):
         a = 1.2 * D
@@ -92,7 +83,7 @@ def main():
             bounds = dict(bx="f", by="p", bz="p")
         lr.run(exe, os.path.join(inputs, "in.porosity_dump"), workdir,
                variables=dict(bounds, data="lat.data", skin=5e-6, dumpfile="eps.dump", poro=poro))
-        rows = read_dump(os.path.join(workdir, "eps.dump"))
+        rows = read_frame(os.path.join(workdir, "eps.dump")).by_id()
         eps = [r[4] for r in rows.values()]
         worst = max(abs((1.0 - e) - (1.0 - exact)) / (1.0 - exact) for e in eps)
         near_wall = [r[4] for r in rows.values() if r[0] < 3 * H]
@@ -103,8 +94,9 @@ def main():
             lr.fail("epsilon_i differs from the lattice's exact porosity")
         print("PASS")
     elif mode == "core":
-        checker = sys.argv[5]
-        kernel = sys.argv[6:7]
+        if checker is None:
+            lr.fail(f"mode {mode} needs the CHECKER (porosity_checker) argument")
+        kernel = extra[1:2]
         poro = BED_PORO + "".join(f" kernel {k}" for k in kernel)
         rows, lam = run_bed(exe, inputs, workdir, 1, poro)
         proc = subprocess.run([checker, os.path.join(workdir, "eps.dump"), "--dim", "2", "--normal", "2",
@@ -116,7 +108,8 @@ def main():
         print(proc.stdout)
         sys.exit(proc.returncode)
     elif mode == "core_group":
-        checker = sys.argv[5]
+        if checker is None:
+            lr.fail(f"mode {mode} needs the CHECKER (porosity_checker) argument")
         poro = (f"h {H!r} dim 2 normal z thickness {D!r} lambda 1.0 "
                 f"wall xplane 0.0 wall xplane {RISER['width']!r}")
         rows, _ = run_bed(exe, inputs, workdir, 1, poro, groupids=5000)
@@ -130,7 +123,7 @@ def main():
         print(proc.stdout)
         sys.exit(proc.returncode)
     elif mode == "mpi":
-        poro = BED_PORO + "".join(f" kernel {k}" for k in sys.argv[5:6])
+        poro = BED_PORO + "".join(f" kernel {k}" for k in extra[:1])
         one, lam1 = run_bed(exe, inputs, os.path.join(workdir, "np1"), 1, poro)
         two, lam2 = run_bed(exe, inputs, os.path.join(workdir, "np2"), 2, poro)
         if sorted(one) != sorted(two) or len(one) != RISER["n"]:

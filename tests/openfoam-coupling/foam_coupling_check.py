@@ -18,10 +18,13 @@ import signal
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, edit, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import edit, fail  # noqa: E402
 
-MODE, TUTORIAL, WORK, FOAM, LMP, REF = sys.argv[1:7]
+MODE, TUTORIAL, WORK, FOAM, LMP, REF = positional(
+    __doc__, "MODE", "TUTORIAL", "WORKDIR", "PCDDFOAM", "PCDD_LIGGGHTS", "SETTLING_REFERENCE")
 
 
 def fresh_case(name):
@@ -158,8 +161,10 @@ def settling(scheme=None):
     case = fresh_case("settling" + ("_" + scheme if scheme else ""))
     if scheme:
         use_scheme(case, scheme)
+    # PCDD_REPO: the copied case's check.py imports the repository's python/pcdd.
     env = dict(os.environ, PCDD_FOAM_BIN=FOAM, PCDD_LIGGGHTS_BIN=LMP, PCDD_SETTLING_REFERENCE=REF,
-               PCDD_RUN_TIMEOUT="100")
+               PCDD_RUN_TIMEOUT="100",
+               PCDD_REPO=os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")))
     t0 = time.time()
     r = subprocess.run([os.path.join(case, "Allrun"), "--short"], cwd=case, env=env,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=110)

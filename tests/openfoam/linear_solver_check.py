@@ -18,10 +18,11 @@ import shutil
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import edit, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.checks import edit, fail  # noqa: E402
+from pcdd.cli import positional  # noqa: E402
 
-TUTORIAL, WORK, FOAM = sys.argv[1:4]
+TUTORIAL, WORK, FOAM = positional(__doc__, "TUTORIAL", "WORKDIR", "PCDDFOAM")
 STEPS, DT = 25, 2e-6
 DIRECT = "p     { solver bandedLDLT; tolerance 1e-6; relTol 0; }"
 PCG_TIGHT = "p     { solver PCG; preconditioner DIC; tolerance 1e-14; relTol 0; maxIter 5000; }"

@@ -28,14 +28,16 @@ import shutil
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-from pcdd_test_helpers import STARTED, fail  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from pcdd.cli import positional  # noqa: E402
+from pcdd.proc import STARTED  # noqa: E402
+from pcdd.checks import fail  # noqa: E402
+from pcdd.liggghts import thermo_blocks_in  # noqa: E402
 
-if len(sys.argv) != 9:
-    print(__doc__)
-    sys.exit(2)
-TRANSPORT, PORO, CONTACTS = sys.argv[1:4]
-CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in sys.argv[4:9])
+_args = positional(__doc__, "TRANSPORT", "PORO_SOURCE", "CONTACTS", "CASE", "DEM_INPUT", "WORKDIR",
+                   "PCDDFOAM", "PCDD_LIGGGHTS")
+TRANSPORT, PORO, CONTACTS = _args[:3]
+CASE, DEM_INPUT, WORK, FOAM, LMP = (os.path.abspath(a) for a in _args[3:])
 SCHEME = "concurrent" if TRANSPORT == "concurrent" else "sequential"
 if TRANSPORT == "concurrent":
     TRANSPORT = "socket"
@@ -203,12 +205,8 @@ def run_leg(case, tag, end_time, dem_vars):
 
 def thermo_rows(screen):
     """Thermo rows (step atoms removed fed waiting in+waiting lambda) by step."""
-    rows = {}
-    for line in screen.splitlines():
-        f = line.split()
-        if len(f) == 7 and f[0].isdigit():
-            rows[int(f[0])] = f
-    return rows
+    return {int(line.split()[0]): line.split()
+            for b in thermo_blocks_in(screen) if len(b.header) == 7 for line in b.lines}
 
 
 def calibrated_lambda(screen):

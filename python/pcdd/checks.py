@@ -1,22 +1,5 @@
-"""What the ctest scripts share: a failure that stops the script, an edit of a case file that
-must find what it replaces, and background processes that never outlive the script.
-
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
-    from pcdd_test_helpers import STARTED, edit, fail
-"""
-import atexit
+"""What a check script does when a check fails, and strict edits of the case files it copies."""
 import sys
-
-# Background processes (subprocess.Popen) a script starts: killed at exit if still running,
-# so a failed check leaves no solver or DEM process behind.
-STARTED = []
-
-
-@atexit.register
-def _kill_leftovers():
-    for p in STARTED:
-        if p.poll() is None:
-            p.kill()
 
 
 def fail(message):
