@@ -57,30 +57,22 @@ Options parse(int argc, char** argv) {
   Options o;
   CLI::App app{"uniform_gas_peer: the CFD participant of a pcdd coupling for a uniform gas "
                "(no mesh); it listens, pcdd-liggghts connects"};
-  const CLI::Validator finite(
-      [](std::string& text) {
-        double v = 0.0;
-        return CLI::detail::lexical_cast(text, v) && std::isfinite(v)
-                   ? std::string()
-                   : "expects a finite number, got '" + text + "'";
-      },
-      "FINITE");
-  const CLI::Validator positive(
-      [](std::string& text) {
-        double v = 0.0;
-        return CLI::detail::lexical_cast(text, v) && std::isfinite(v) && v > 0.0
-                   ? std::string()
-                   : "expects a positive number, got '" + text + "'";
-      },
-      "POSITIVE");
-  const CLI::Validator porosity(
-      [](std::string& text) {
-        double v = 0.0;
-        return CLI::detail::lexical_cast(text, v) && v > 0.0 && v <= 1.0
-                   ? std::string()
-                   : "must be in (0, 1], got '" + text + "'";
-      },
-      "(0,1]");
+  // A number that passes `ok`, else the option's error says what it must be.
+  const auto number = [](bool (*ok)(double), const std::string& must, const std::string& name) {
+    return CLI::Validator(
+        [ok, must](std::string& text) {
+          double v = 0.0;
+          return CLI::detail::lexical_cast(text, v) && ok(v) ? std::string()
+                                                             : must + ", got '" + text + "'";
+        },
+        name);
+  };
+  const CLI::Validator finite =
+      number([](double v) { return std::isfinite(v); }, "expects a finite number", "FINITE");
+  const CLI::Validator positive = number([](double v) { return std::isfinite(v) && v > 0.0; },
+                                         "expects a positive number", "POSITIVE");
+  const CLI::Validator porosity =
+      number([](double v) { return v > 0.0 && v <= 1.0; }, "must be in (0, 1]", "(0,1]");
   app.add_option("--endpoint", o.endpoint, "where to listen: " + pcdd::coupling::endpoint_forms())
       ->required();
   app.add_option("--dt-cfd", o.gas.dt_cfd, "the gas step = coupling interval [s]")
