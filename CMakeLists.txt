@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.18)
 project(pcdd VERSION 0.1.0 LANGUAGES CXX)
 
 # pcdd: CFD-DEM for fine cohesive particles, coupling stock LIGGGHTS 3.8 and
-# stock OpenFOAM v1912 (see doc/design.md). core/ needs only Eigen;
+# stock OpenFOAM v1912 (see doc/design.md). core/ needs no library;
 # each adapter is built only where its package is found.
 
 set(CMAKE_CXX_STANDARD 17)
@@ -21,7 +21,6 @@ target_compile_options(pcdd_warnings INTERFACE -Wall -Wextra)
 option(PCDD_BUILD_TESTS "Build the GoogleTest/ctest suite" ON)
 option(PCDD_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(LIGGGHTS)
 find_package(OpenFOAM)
 find_package(MPI COMPONENTS C CXX)
@@ -43,7 +42,7 @@ set(_pcdd_summary "")
 macro(pcdd_report part state why)
   string(APPEND _pcdd_summary "  ${part}: ${state} ${why}\n")
 endmacro()
-pcdd_report("core" "built" "(Eigen ${Eigen3_VERSION})")
+pcdd_report("core" "built" "(no library needed)")
 pcdd_report("coupling" "built" "(message framing, socket and in-process transports, handshake)")
 
 if(PCDD_BUILD_LIGGGHTS_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/liggghts-plugin/CMakeLists.txt)

@@ -1,9 +1,10 @@
-# pcdd::core — the physics, free of LIGGGHTS and OpenFOAM. Needs only Eigen.
+# pcdd::core — the physics, free of LIGGGHTS and OpenFOAM. Needs no library (its few vector
+# operations are pcdd/vec3.hpp).
 file(GLOB PCDD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pcdd_core ${PCDD_CORE_SOURCES})
 add_library(pcdd::core ALIAS pcdd_core)
 target_include_directories(pcdd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pcdd_core PUBLIC Eigen3::Eigen PRIVATE pcdd_warnings)
+target_link_libraries(pcdd_core PRIVATE pcdd_warnings)
 
 # The drag-law registry (core/src/drag_law.cpp) compiles in drag_law_list.inc: one
 # PCDD_DRAG_LAW(<Law>) line for each PCDD_REGISTER_DRAG_LAW(<Law>) line of src/drag_*.cpp, sorted
@@ -48,6 +49,6 @@ endif()
 # a non-x86 CPU compiles and is tested here too (tests/core/test_kernel_portable.cpp).
 add_library(pcdd_core_portable STATIC ${PCDD_CORE_SOURCES})
 target_include_directories(pcdd_core_portable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pcdd_core_portable PUBLIC Eigen3::Eigen PRIVATE pcdd_warnings)
+target_link_libraries(pcdd_core_portable PRIVATE pcdd_warnings)
 target_compile_definitions(pcdd_core_portable PRIVATE PCDD_NO_X86_SIMD)
 target_include_directories(pcdd_core_portable PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

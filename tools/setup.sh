@@ -14,7 +14,7 @@ jobs=${PCDD_JOBS:-$(nproc)}
 # lines of pcdd-riser-stats and uniform_gas_peer.
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libgtest-dev libgmock-dev googletest libbenchmark-dev libcli11-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev libcli11-dev
   libopenmpi-dev openmpi-bin
   liggghts libliggghts-dev liggghts-doc
   openfoam

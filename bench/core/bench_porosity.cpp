@@ -168,11 +168,11 @@ void BM_RiserFill(benchmark::State& state) {
   o.dim = 2;
   o.h = 2.5 * kD;
   o.slab_thickness = kD;
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
-  o.planes.push_back({Eigen::Vector3d(w, 0, 0), Eigen::Vector3d(-1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(w, 0, 0), ::pcdd::Vec3(-1, 0, 0)});
   if (state.range(0)) {  // variant: mirrors at the bottom and top as well
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});
-    o.planes.push_back({Eigen::Vector3d(0, hgt, 0), Eigen::Vector3d(0, -1, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 1, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, hgt, 0), ::pcdd::Vec3(0, -1, 0)});
   }
   pcdd::KernelPorosityEstimator est(o);
   choose_instruction_set(est);
@@ -219,8 +219,8 @@ void BM_KernelChoice(benchmark::State& state) {
     c.options.dim = 2;
     c.options.h = 2.5 * kD;
     c.options.slab_thickness = kD;
-    c.options.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
-    c.options.planes.push_back({Eigen::Vector3d(w, 0, 0), Eigen::Vector3d(-1, 0, 0)});
+    c.options.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
+    c.options.planes.push_back({::pcdd::Vec3(w, 0, 0), ::pcdd::Vec3(-1, 0, 0)});
   } else {
     c = make_case(which == 1 ? 2 : 3, 10000, which == 2 ? 0.1 : 0.5);
   }

@@ -24,7 +24,7 @@ std::string indexed(const char* name, std::size_t i, const char* field) {
   return std::string(name) + "[" + std::to_string(i) + "]." + field;
 }
 
-void require_finite_vector(const std::string& name, const Eigen::Vector3d& v) {
+void require_finite_vector(const std::string& name, const ::pcdd::Vec3& v) {
   if (!v.allFinite()) throw InvalidArgument(name, "must be finite");
 }
 

@@ -342,12 +342,12 @@ void FixPorosityKernel::init() {
   for (const PendingWall& w : walls_) {
     if (w.kind == 'c') {
       options.cylinders.push_back(
-          CylinderWall{Eigen::Vector3d(w.cx, w.cy, 0.0), Eigen::Vector3d(0.0, 0.0, 1.0), w.position});
+          CylinderWall{::pcdd::Vec3(w.cx, w.cy, 0.0), ::pcdd::Vec3(0.0, 0.0, 1.0), w.position});
       continue;
     }
     const int axis = w.kind - 'x';
     const double centre = 0.5 * (domain->boxlo[axis] + domain->boxhi[axis]);
-    Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    ::pcdd::Vec3 point = ::pcdd::Vec3::Zero(), normal = ::pcdd::Vec3::Zero();
     point[axis] = w.position;
     normal[axis] = centre >= w.position ? 1.0 : -1.0;
     options.planes.push_back(PlaneWall{point, normal});

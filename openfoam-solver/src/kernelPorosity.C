@@ -107,8 +107,8 @@ kernelPorosity::kernelPorosity
                 opt.planes.push_back
                 (
                     {
-                        Eigen::Vector3d(c.x(), c.y(), c.z()),
-                        Eigen::Vector3d(n.x(), n.y(), n.z())
+                        ::pcdd::Vec3(c.x(), c.y(), c.z()),
+                        ::pcdd::Vec3(n.x(), n.y(), n.z())
                     }
                 );
             }

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include "pcdd/vec3.hpp"
 
 #include "pcdd/constants.hpp"
 #include "pcdd/kernel.hpp"
@@ -36,21 +36,21 @@ double bound(const std::string& kernel) {
 struct Lattice {
   const char* name;
   int dim;
-  std::vector<Eigen::Vector3d> basis;  // in units of the cell's sides
-  Eigen::Vector3d sides;               // the cell's sides in nearest spacings
+  std::vector<::pcdd::Vec3> basis;  // in units of the cell's sides
+  ::pcdd::Vec3 sides;               // the cell's sides in nearest spacings
   double fraction;                     // exact solid fraction, d = nearest spacing
   int half;                            // cells each way from the origin
 };
 
 void check(const Lattice& L, const std::string& kernel) {
   SCOPED_TRACE(std::string(L.name) + ", " + kernel);
-  const Eigen::Vector3d A = L.sides * kD;
+  const ::pcdd::Vec3 A = L.sides * kD;
   std::vector<double> xyz, d;
   const int kz = L.dim == 3 ? L.half : 0;
   for (int i = -L.half; i < L.half; ++i)
     for (int j = -L.half; j < L.half; ++j)
       for (int k = -kz; k < (L.dim == 3 ? kz : 1); ++k)
-        for (const Eigen::Vector3d& b : L.basis) {
+        for (const ::pcdd::Vec3& b : L.basis) {
           xyz.insert(xyz.end(), {(i + b.x()) * A.x(), (j + b.y()) * A.y(), (k + b.z()) * A.z()});
           d.push_back(kD);
         }

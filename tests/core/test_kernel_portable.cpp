@@ -35,7 +35,7 @@ TEST(PortablePairSums, OnlyTheScalarPathExistsAndEqualsBruteForceForEveryKernel)
       o.dim = dim;
       o.h = 2.5 * kD;
       o.slab_thickness = kD;
-      o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+      o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
       KernelPorosityEstimator est(o);
       EXPECT_EQ(est.instruction_set(), PorositySimd::scalar);
       EXPECT_THROW(est.set_instruction_set(PorositySimd::avx2), pcdd::InvalidArgument);

@@ -68,20 +68,20 @@ std::vector<double> reference_sums(const pcdd::PorosityOptions& o, const Particl
   const pcdd::SmoothingKernel k(o.kernel, o.dim, o.h);
   const double reach = k.support();
   const double t = o.dim == 2 ? o.slab_thickness : 1.0;
-  auto project = [&](Eigen::Vector3d x) {
+  auto project = [&](::pcdd::Vec3 x) {
     if (o.dim == 2) x[o.slab_normal_axis] = 0.0;
     return x;
   };
-  std::vector<Eigen::Vector3d> pts;
+  std::vector<::pcdd::Vec3> pts;
   std::vector<double> vol;
   for (std::size_t j = 0; j < p.size(); ++j) {
-    pts.push_back(project(Eigen::Vector3d(p.xyz[3 * j], p.xyz[3 * j + 1], p.xyz[3 * j + 2])));
+    pts.push_back(project(::pcdd::Vec3(p.xyz[3 * j], p.xyz[3 * j + 1], p.xyz[3 * j + 2])));
     vol.push_back(kPi * std::pow(p.d[j], 3) / 6.0 / t);
   }
   const std::size_t n = pts.size();
   for (std::size_t j = 0; j < n; ++j) {
     for (const pcdd::PlaneWall& w : o.planes) {
-      const Eigen::Vector3d nn = project(w.normal).normalized();
+      const ::pcdd::Vec3 nn = project(w.normal).normalized();
       const double delta = (pts[j] - project(w.point)).dot(nn);
       if (delta >= 0 && delta < reach) {
         pts.push_back(pts[j] - 2 * delta * nn);
@@ -89,9 +89,9 @@ std::vector<double> reference_sums(const pcdd::PorosityOptions& o, const Particl
       }
     }
     for (const pcdd::CylinderWall& c : o.cylinders) {
-      const Eigen::Vector3d ax = c.axis_direction.normalized();
-      const Eigen::Vector3d rel = pts[j] - c.axis_point;
-      const Eigen::Vector3d radial = rel - rel.dot(ax) * ax;
+      const ::pcdd::Vec3 ax = c.axis_direction.normalized();
+      const ::pcdd::Vec3 rel = pts[j] - c.axis_point;
+      const ::pcdd::Vec3 radial = rel - rel.dot(ax) * ax;
       const double rho = radial.norm();
       if (c.radius - rho >= 0 && c.radius - rho < reach) {
         pts.push_back(c.axis_point + rel.dot(ax) * ax + (2 * c.radius - rho) / rho * radial);
@@ -157,12 +157,12 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
   {
     pcdd::PorosityOptions o = options_2d();
     // One slanted wall (the reference mirrors across at most one wall: no corners).
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.2, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0.2, 0)});
     scenes.push_back({"2D random, one wall", o, random_box(2500, 60 * kD, 40 * kD, kD, 21)});
   }
   {
     pcdd::PorosityOptions o = options_3d();
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 0, 1)});
     scenes.push_back({"3D random, one wall", o, random_box(2500, 25 * kD, 20 * kD, 30 * kD, 22)});
   }
   // 600 particles within 4 d: every candidate run holds hundreds of points.
@@ -211,7 +211,7 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
 TEST(PorosityEstimator, EveryCellEdgeRegimeEqualsIndependentReference) {
   std::vector<Scene> scenes;
   auto with_wall = [](pcdd::PorosityOptions o) {
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
     return o;
   };
   // 2D, 400 particles in L × L: edge sqrt(16 L² / 400) = 40 d, 6 d, 2 d against the support
@@ -251,7 +251,7 @@ TEST(PorosityEstimator, OnePlaneWallEqualsIndependentReference) {
   const Particles p = random_box(2000, 40 * kD, 50 * kD, kD, 13);
   pcdd::PorosityOptions o = options_2d();
   // A slanted line wall x·(1, 0.3) = 0 (the z component is ignored in 2D).
-  o.planes.push_back({Eigen::Vector3d(-kD, 0, 0), Eigen::Vector3d(1, 0.3, 0.7)});
+  o.planes.push_back({::pcdd::Vec3(-kD, 0, 0), ::pcdd::Vec3(1, 0.3, 0.7)});
   std::vector<double> fast;
   pcdd::KernelPorosityEstimator(o).solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), fast);
   expect_relative_equal(fast, reference_sums(o, p), 1e-12);
@@ -269,7 +269,7 @@ TEST(PorosityEstimator, CylinderWallEqualsIndependentReference) {
   }
   ASSERT_GT(p.size(), 3000u);
   pcdd::PorosityOptions o = options_3d();
-  o.cylinders.push_back({Eigen::Vector3d(R, 0, R), Eigen::Vector3d(0, 2, 0), R});
+  o.cylinders.push_back({::pcdd::Vec3(R, 0, R), ::pcdd::Vec3(0, 2, 0), R});
   std::vector<double> fast;
   pcdd::KernelPorosityEstimator(o).solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), fast);
   expect_relative_equal(fast, reference_sums(o, p), 1e-12);
@@ -285,7 +285,7 @@ TEST(PorosityEstimator, CircularWallIn2DEqualsIndependentReference) {
     p.d.push_back(box.d[i]);
   }
   pcdd::PorosityOptions o = options_2d();
-  o.cylinders.push_back({Eigen::Vector3d(R, R, 0), Eigen::Vector3d(0, 0, -1), R});
+  o.cylinders.push_back({::pcdd::Vec3(R, R, 0), ::pcdd::Vec3(0, 0, -1), R});
   std::vector<double> fast;
   pcdd::KernelPorosityEstimator(o).solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), fast);
   expect_relative_equal(fast, reference_sums(o, p), 1e-12);
@@ -298,9 +298,9 @@ TEST(PorosityEstimator, BoxOfSixWallsEqualsBruteForce) {
   const Particles p = random_box(3000, L, L, L, 16);
   pcdd::PorosityOptions o = options_3d();
   for (int a = 0; a < 3; ++a) {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    ::pcdd::Vec3 n = ::pcdd::Vec3::Zero();
     n[a] = 1.0;
-    o.planes.push_back({Eigen::Vector3d::Zero(), n});
+    o.planes.push_back({::pcdd::Vec3::Zero(), n});
     o.planes.push_back({L * n, -n});
   }
   const pcdd::KernelPorosityEstimator est(o);
@@ -313,7 +313,7 @@ TEST(PorosityEstimator, BoxOfSixWallsEqualsBruteForce) {
 TEST(PorosityEstimator, GhostsContributeButAreNotEvaluated) {
   const Particles p = random_box(4000, 40 * kD, 40 * kD, 40 * kD, 17);
   pcdd::PorosityOptions o = options_3d();
-  o.planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1)});
+  o.planes.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(0, 0, 1)});
   const pcdd::KernelPorosityEstimator est(o);
   std::vector<double> all, part, brute;
   est.solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), all);
@@ -334,7 +334,7 @@ TEST(PorosityEstimator, RadiiGiveTheSumsOfTheirDiameters) {
     p.d[i] = 2.0 * radii[i];
   }
   pcdd::PorosityOptions o = options_3d();
-  o.planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1)});
+  o.planes.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(0, 0, 1)});
   const pcdd::KernelPorosityEstimator est(o);
   std::vector<double> from_d, from_r;
   est.solid_sums(p.xyz.data(), p.d.data(), 2000, p.size(), from_d);
@@ -356,13 +356,13 @@ TEST(PorosityEstimator, MixedGhostsAndWallsEqualBruteForceOnEveryInstructionSet)
   std::vector<Scene> scenes;
   {
     pcdd::PorosityOptions o = options_2d();
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 1, 0)});
     scenes.push_back({"2D, two walls", o, random_box(3000, 50 * kD, 40 * kD, kD, 31), 1700});
   }
   {
     pcdd::PorosityOptions o = options_3d();
-    o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+    o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 0, 1)});
     scenes.push_back({"3D, one wall", o, random_box(3000, 25 * kD, 20 * kD, 30 * kD, 32), 900});
   }
   scenes.push_back({"2D dense cluster", options_2d(), random_box(600, 4 * kD, 4 * kD, kD, 33), 250});
@@ -391,7 +391,7 @@ TEST(PorosityEstimator, DomainSplitWithGhostsReproducesSerialResult) {
   const double L = 60 * kD;
   const Particles p = random_box(5000, L, 30 * kD, kD, 18);
   pcdd::PorosityOptions o = options_2d();
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 1, 0)});  // wall y = 0
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 1, 0)});  // wall y = 0
   const pcdd::KernelPorosityEstimator est(o);
   std::vector<double> serial;
   est.solid_sums(p.xyz.data(), p.d.data(), p.size(), p.size(), serial);
@@ -441,18 +441,18 @@ TEST(PorosityEstimator, EveryKernelOnEveryInstructionSetEqualsIndependentReferen
     std::vector<Scene> scenes;
     {
       pcdd::PorosityOptions o = options_2d();
-      o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.2, 0)});
+      o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0.2, 0)});
       scenes.push_back({"2D random, one wall", o, random_box(2500, 60 * kD, 40 * kD, kD, 21)});
     }
     {
       pcdd::PorosityOptions o = options_3d();
-      o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 1)});
+      o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 0, 1)});
       scenes.push_back({"3D random, one wall", o, random_box(2500, 25 * kD, 20 * kD, 30 * kD, 22)});
     }
     {
       // Pipe of radius 16 d along z through (16 d, 16 d): >= 2 supports for every kernel.
       pcdd::PorosityOptions o = options_3d();
-      o.cylinders.push_back({Eigen::Vector3d(16 * kD, 16 * kD, 0), Eigen::Vector3d(0, 0, 1), 16 * kD});
+      o.cylinders.push_back({::pcdd::Vec3(16 * kD, 16 * kD, 0), ::pcdd::Vec3(0, 0, 1), 16 * kD});
       Particles in;
       const Particles all = random_box(4000, 32 * kD, 32 * kD, 20 * kD, 25);
       for (std::size_t i = 0; i < all.size(); ++i)
@@ -556,8 +556,8 @@ TEST(PorosityEstimator, LambdaMakesMeanSolidFractionEqualFillingRatio) {
     xyz.insert(xyz.end(), {kD / 2 + (w - kD) * u(rng), hgt * u(rng), 0.0});
   const double filling = n * (kPi * kD * kD * kD / 6.0) / (w * hgt * kD);
   pcdd::PorosityOptions o = options_2d();
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
-  o.planes.push_back({Eigen::Vector3d(w, 0, 0), Eigen::Vector3d(-1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(w, 0, 0), ::pcdd::Vec3(-1, 0, 0)});
   o.porosity_floor = 0.0;
   const pcdd::KernelPorosityEstimator est(o);
   std::vector<double> sums;
@@ -616,15 +616,15 @@ TEST(PorosityEstimator, RejectsBadOptions) {
   expect_invalid(with([](pcdd::PorosityOptions& o) { o.porosity_floor = 1.0; }), "porosity_floor");
   expect_invalid(with([](pcdd::PorosityOptions& o) { o.porosity_floor = -0.1; }), "porosity_floor");
   expect_invalid(with([](pcdd::PorosityOptions& o) {
-                   o.planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1)});
+                   o.planes.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(0, 0, 1)});
                  }),
                  "planes[0].normal");  // along the slab normal: no line in the slab plane
   expect_invalid(with([](pcdd::PorosityOptions& o) {
-                   o.cylinders.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), -1.0});
+                   o.cylinders.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(0, 0, 1), -1.0});
                  }),
                  "cylinders[0].radius");
   expect_invalid(with([](pcdd::PorosityOptions& o) {
-                   o.cylinders.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0), 1.0});
+                   o.cylinders.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(1, 0, 0), 1.0});
                  }),
                  "cylinders[0].axis_direction");
   // In 3D the slab thickness is not used and may stay 0.

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Geometry>
 
 #include "pcdd/porosity_estimator.hpp"
 
@@ -24,12 +23,12 @@ constexpr double kD = 54e-6;  // reference particle diameter [m]
 struct Set {
   std::vector<double> xyz;
   std::vector<double> d;
-  void add(const Eigen::Vector3d& p, double diameter = kD) {
+  void add(const ::pcdd::Vec3& p, double diameter = kD) {
     xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
     d.push_back(diameter);
   }
   std::size_t size() const { return d.size(); }
-  Eigen::Vector3d at(std::size_t i) const { return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}; }
+  ::pcdd::Vec3 at(std::size_t i) const { return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}; }
 };
 
 pcdd::PorosityOptions slab(double h, int normal_axis = 2) {
@@ -59,11 +58,11 @@ std::vector<double> sums_of(const pcdd::PorosityOptions& o, const Set& s) {
 // Checks every particle at least `margin` inside the lattice's extent (so its support is
 // full) against the exact fraction; returns how many were checked.
 std::size_t check_bulk(const Set& s, const std::vector<double>& sums, double exact,
-                       double rel_tol, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                       double rel_tol, const ::pcdd::Vec3& lo, const ::pcdd::Vec3& hi,
                        double margin, int dims) {
   std::size_t checked = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const Eigen::Vector3d p = s.at(i);
+    const ::pcdd::Vec3 p = s.at(i);
     bool inside = true;
     for (int a = 0; a < dims; ++a) inside = inside && p[a] > lo[a] + margin && p[a] < hi[a] - margin;
     if (!inside) continue;
@@ -173,12 +172,12 @@ TEST(PorosityLattice, PlaneWallMirrorsRestoreTheBulkSumExactly) {
   Set wall_side, full;
   for (int i = -rows; i < rows; ++i)
     for (int j = -half; j <= half; ++j) {
-      const Eigen::Vector3d p((i + 0.5) * a, j * a, 0.0);
+      const ::pcdd::Vec3 p((i + 0.5) * a, j * a, 0.0);
       full.add(p);
       if (i >= 0) wall_side.add(p);
     }
   pcdd::PorosityOptions o = slab(h);
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
   const std::vector<double> with_wall = sums_of(o, wall_side);
   const std::vector<double> reference = sums_of(slab(h), full);
   // Full-lattice index of wall-side particle (i, j): (i + rows)(2 half + 1) + j + half.
@@ -208,8 +207,8 @@ TEST(PorosityLattice, CornerOfTwoWallsEqualsBulk) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) s.add({(i + 0.5) * a, (j + 0.5) * a, 0.0});
   pcdd::PorosityOptions o = slab(h);
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)});
-  o.planes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 2, 0)});  // not unit: allowed
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(1, 0, 0)});
+  o.planes.push_back({::pcdd::Vec3(0, 0, 0), ::pcdd::Vec3(0, 2, 0)});  // not unit: allowed
   const std::vector<double> sums = sums_of(o, s);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -217,15 +216,38 @@ TEST(PorosityLattice, CornerOfTwoWallsEqualsBulk) {
           << i << "," << j;
 }
 
+// A rotation matrix: axis_angle(θ, u) turns by θ about the unit vector u (Rodrigues' formula).
+struct Rotation {
+  double m[3][3];
+  ::pcdd::Vec3 operator*(const ::pcdd::Vec3& x) const {
+    return {m[0][0] * x[0] + m[0][1] * x[1] + m[0][2] * x[2],
+            m[1][0] * x[0] + m[1][1] * x[1] + m[1][2] * x[2],
+            m[2][0] * x[0] + m[2][1] * x[1] + m[2][2] * x[2]};
+  }
+  Rotation operator*(const Rotation& o) const {
+    Rotation r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) r.m[i][j] += m[i][k] * o.m[k][j];
+    return r;
+  }
+};
+
+Rotation axis_angle(double angle, const ::pcdd::Vec3& u) {
+  const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+  const double x = u[0], y = u[1], z = u[2];
+  return {{{t * x * x + c, t * x * y - s * z, t * x * z + s * y},
+           {t * x * y + s * z, t * y * y + c, t * y * z - s * x},
+           {t * x * z - s * y, t * y * z + s * x, t * z * z + c}}};
+}
+
 // Simple-cubic lattice against a wall, the whole arrangement turned by an arbitrary
 // rotation: the general plane normal must give the bulk value at the wall.
 TEST(PorosityLattice, RotatedSimpleCubicAgainstPlaneWallEqualsBulk) {
   const double a = kD, h = 2.5 * kD;
-  const Eigen::Matrix3d rot =
-      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
-       Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.3, -1, 0.2).normalized()))
-          .toRotationMatrix();
-  const Eigen::Vector3d origin(1e-3, -2e-3, 0.5e-3);
+  const Rotation rot = axis_angle(0.7, ::pcdd::Vec3(1, 2, 3).normalized()) *
+                       axis_angle(-1.1, ::pcdd::Vec3(0.3, -1, 0.2).normalized());
+  const ::pcdd::Vec3 origin(1e-3, -2e-3, 0.5e-3);
   Set s;
   const int half = 9, depth = 10;
   std::size_t probe = 0;
@@ -233,10 +255,10 @@ TEST(PorosityLattice, RotatedSimpleCubicAgainstPlaneWallEqualsBulk) {
     for (int j = -half; j <= half; ++j)
       for (int k = -half; k <= half; ++k) {
         if (i == 0 && j == 0 && k == 0) probe = s.size();
-        s.add(origin + rot * Eigen::Vector3d((i + 0.5) * a, j * a, k * a));
+        s.add(origin + rot * ::pcdd::Vec3((i + 0.5) * a, j * a, k * a));
       }
   pcdd::PorosityOptions o = bed(h);
-  o.planes.push_back({origin, rot * Eigen::Vector3d(3, 0, 0)});
+  o.planes.push_back({origin, rot * ::pcdd::Vec3(3, 0, 0)});
   const std::vector<double> sums = sums_of(o, s);
   EXPECT_NEAR(sums[probe], kPi / 6.0, 1e-5 * kPi / 6.0);
   // A second-row particle also sees the lattice continued.
@@ -258,7 +280,7 @@ TEST(PorosityLattice, SlabNormalAlongXWithTiltedWallEqualsBulk) {
       s.add({0.3 * kD * ((i + j) % 3), c * u - sn * v, sn * u + c * v});
     }
   pcdd::PorosityOptions o = slab(h, 0);
-  o.planes.push_back({Eigen::Vector3d(5.0, 0, 0), Eigen::Vector3d(0.4, c, sn)});
+  o.planes.push_back({::pcdd::Vec3(5.0, 0, 0), ::pcdd::Vec3(0.4, c, sn)});
   const std::vector<double> sums = sums_of(o, s);
   EXPECT_NEAR(sums[probe], kPi / 6.0, 1e-5 * kPi / 6.0);
 }
@@ -288,7 +310,7 @@ TEST(PorosityLattice, CircularWallMirrorsKeepAUniformFillUniform) {
   }
   pcdd::PorosityOptions o = slab(h);
   o.slab_thickness = t;
-  o.cylinders.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), R});
+  o.cylinders.push_back({::pcdd::Vec3::Zero(), ::pcdd::Vec3(0, 0, 1), R});
   const std::vector<double> s = sums_of(o, fill);
   EXPECT_NEAR(s[bulk_probe], phi, 2e-4 * phi);  // the quadrature of ∫ W φ dA
   EXPECT_NEAR(s[wall_probe], s[bulk_probe], 2e-4 * phi);

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       else if (a == "--plane") {
         const int axis = static_cast<int>(next());
         const double pos = next(), sign = next();
-        Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+        ::pcdd::Vec3 p = ::pcdd::Vec3::Zero(), n = ::pcdd::Vec3::Zero();
         p[axis] = pos;
         n[axis] = sign;
         opt.planes.push_back(pcdd::PlaneWall{p, n});

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include "pcdd/vec3.hpp"
 
 #include "pcdd/cell_list.hpp"
 #include "pcdd/record_buffer.hpp"
@@ -37,14 +37,14 @@ struct ForwardRow {
 
 // Planar wall: the particle side is (x − point)·normal >= 0 (normal need not be unit length).
 struct PlaneWall {
-  Eigen::Vector3d point;
-  Eigen::Vector3d normal;
+  ::pcdd::Vec3 point;
+  ::pcdd::Vec3 normal;
 };
 
 // Infinite cylindrical wall, particles inside: distance from the axis <= radius.
 struct CylinderWall {
-  Eigen::Vector3d axis_point;
-  Eigen::Vector3d axis_direction;
+  ::pcdd::Vec3 axis_point;
+  ::pcdd::Vec3 axis_direction;
   double radius;
 };
 
