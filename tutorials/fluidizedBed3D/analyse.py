@@ -152,14 +152,6 @@ def write_json(obj):
         json.dump(obj, f, indent=1)
 
 
-def run_velocity(run):
-    with open(os.path.join(run, "0/U")) as f:
-        for line in f:
-            if line.strip().startswith("inlet"):
-                return float(line.split("(")[1].split()[1])
-    raise SystemExit(f"analyse.py: no inlet velocity in {run}/0/U")
-
-
 def ergun_dp(u, eps, height):
     return height * (150 * MU * u * (1 - eps) ** 2 / (eps ** 3 * D ** 2)
                      + 1.75 * RHO_G * u * u * (1 - eps) / (eps ** 3 * D))
