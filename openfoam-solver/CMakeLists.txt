@@ -53,11 +53,12 @@ add_library(pcdd_foam_coupling STATIC
   src/pcddDragModel.C
   src/halfCellFaces.C
   src/kernelPorosity.C
+  src/gasAtLastParticles.C
 )
 add_library(pcdd::foam_coupling ALIAS pcdd_foam_coupling)
 target_include_directories(pcdd_foam_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pcdd_foam_coupling
-  PUBLIC pcdd::foam_particles pcdd::core
+  PUBLIC pcdd::foam_particles pcdd::coupling pcdd::core
          OpenFOAM::finiteVolume OpenFOAM::meshTools OpenFOAM::OpenFOAM
   PRIVATE pcdd_warnings)
 target_compile_options(pcdd_foam_coupling PRIVATE -O2)

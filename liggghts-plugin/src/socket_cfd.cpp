@@ -53,6 +53,14 @@ void scatter_from_root(const std::vector<double>& all, int per, const std::vecto
                MPI_DOUBLE, 0, world);
 }
 
+// A peer's goodbye in the middle of the run: why that can happen.
+std::string with_goodbye_hint(std::string why) {
+  if (why.find("got 'goodbye'") != std::string::npos)
+    why += " (the peer ended the coupled run: it was given fewer coupling steps than this run "
+           "needs)";
+  return why;
+}
+
 // Each rank's count on rank 0, into `counts` (kept by the caller).
 void counts_on_root(int mine, MPI_Comm world, int nprocs, std::vector<int>& counts) {
   counts.resize(nprocs);
@@ -110,6 +118,10 @@ coupling::CouplingSettings SocketCfd::handshake(const coupling::CouplingSettings
 
 void SocketCfd::advance(const coupling::ParticleState& local, coupling::FluidAtParticles& out) {
   const int mine = static_cast<int>(local.size());
+  if (nprocs_ == 1) {
+    advance_serial(local, out);
+    return;
+  }
   std::vector<int>& counts = counts_;
   counts_on_root(mine, world_, nprocs_, counts);
   MPI_Bcast(counts.data(), nprocs_, MPI_INT, 0, world_);
@@ -138,31 +150,11 @@ void SocketCfd::advance(const coupling::ParticleState& local, coupling::FluidAtP
         u = fl.gas_velocity;
         grad = fl.pressure_gradient;
       } else {
-        std::unordered_map<std::int64_t, std::size_t>& where = where_;
-        where.clear();
-        for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
-        beta.resize(n);
-        u.resize(3 * n);
-        grad.resize(3 * n);
-        for (std::size_t j = 0; j < n; ++j) {
-          const auto it = where.find(s.id[j]);
-          if (it == where.end())
-            throw coupling::ProtocolError("the peer sent no gas data for particle id " +
-                                          std::to_string(s.id[j]));
-          const std::size_t q = it->second;
-          beta[j] = fl.beta[q];
-          for (int k = 0; k < 3; ++k) {
-            u[3 * j + k] = fl.gas_velocity[3 * q + k];
-            grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
-          }
-        }
+        in_order_of(s.id, fl, beta, u, grad);
       }
     } catch (const coupling::CouplingError& e) {
       ok = false;
-      why = e.what();
-      if (why.find("got 'goodbye'") != std::string::npos)
-        why += " (the peer ended the coupled run: it was given fewer coupling steps than this run "
-               "needs)";
+      why = with_goodbye_hint(e.what());
     }
   }
   agree(ok, why);
@@ -173,7 +165,64 @@ void SocketCfd::advance(const coupling::ParticleState& local, coupling::FluidAtP
   scatter_from_root(grad, 3, counts, mine, world_, n_, displ_, out.pressure_gradient);
 }
 
+void SocketCfd::advance_serial(const coupling::ParticleState& local,
+                               coupling::FluidAtParticles& out) {
+  // One DEM process: the fix's state is the message (no gather), and the reply goes straight
+  // into the caller's (no scatter): moved when in the order sent (the usual reply), else put
+  // into that order by id.
+  try {
+    participant_->send(local);
+    coupling::FluidAtParticles& fl = fluid_;
+    participant_->receive(fl);
+    const std::size_t n = local.size();
+    if (fl.size() == n && fl.id == local.id) {
+      out.id.swap(fl.id);
+      out.beta.swap(fl.beta);
+      out.gas_velocity.swap(fl.gas_velocity);
+      out.pressure_gradient.swap(fl.pressure_gradient);
+      return;
+    }
+    in_order_of(local.id, fl, out.beta, out.gas_velocity, out.pressure_gradient);
+    out.id = local.id;
+  } catch (const coupling::CouplingError& e) {
+    throw coupling::CouplingError(with_goodbye_hint(e.what()));
+  }
+}
+
+void SocketCfd::in_order_of(const std::vector<std::int64_t>& ids,
+                            const coupling::FluidAtParticles& fl, std::vector<double>& beta,
+                            std::vector<double>& u, std::vector<double>& grad) {
+  std::unordered_map<std::int64_t, std::size_t>& where = where_;
+  where.clear();
+  for (std::size_t j = 0; j < fl.size(); ++j) where[fl.id[j]] = j;
+  const std::size_t n = ids.size();
+  beta.resize(n);
+  u.resize(3 * n);
+  grad.resize(3 * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto it = where.find(ids[j]);
+    if (it == where.end())
+      throw coupling::ProtocolError("the peer sent no gas data for particle id " +
+                                    std::to_string(ids[j]));
+    const std::size_t q = it->second;
+    beta[j] = fl.beta[q];
+    for (int k = 0; k < 3; ++k) {
+      u[3 * j + k] = fl.gas_velocity[3 * q + k];
+      grad[3 * j + k] = fl.pressure_gradient[3 * q + k];
+    }
+  }
+}
+
 void SocketCfd::exchanged(const coupling::ExchangedMomentum& local) {
+  if (nprocs_ == 1) {
+    // One DEM process: the fix's list is the message.
+    try {
+      participant_->send(local);
+    } catch (const coupling::CouplingError& e) {
+      throw coupling::CouplingError(e.what());
+    }
+    return;
+  }
   std::vector<int>& counts = counts_;
   counts_on_root(static_cast<int>(local.size()), world_, nprocs_, counts);
   coupling::ExchangedMomentum& m = momentum_;

@@ -37,6 +37,10 @@ class SocketCfd final : public coupling::CfdInProcess {
   void abort(const std::string& why) noexcept override;
 
  private:
+  void advance_serial(const coupling::ParticleState& local, coupling::FluidAtParticles& out);
+  // The reply's values in the order of ids (rank 0); ProtocolError if one is missing.
+  void in_order_of(const std::vector<std::int64_t>& ids, const coupling::FluidAtParticles& fl,
+                   std::vector<double>& beta, std::vector<double>& u, std::vector<double>& grad);
   // Rank 0's outcome of a peer interaction, broadcast: throws CouplingError on every rank.
   void agree(bool ok, const std::string& why) const;
 

@@ -69,6 +69,12 @@ if (couplingScheme != "sequential" && couplingScheme != "concurrent")
 }
 const bool concurrentScheme = couplingScheme == "concurrent";
 
+// Concurrent scheme: the gas at the particles of the step just solved, interpolated at its end
+// (reportParticles.H); the next step sends it to the DEM before it maps its new particle
+// state (updateParticles.H) when it holds every particle of it (gasAtLastParticles.H).
+pcddFoam::gasAtLastParticles lastGas;
+label concurrentSteps = 0, concurrentReused = 0;
+
 pcddFoam::particleMeshCoupling coupling(mesh, pcddProperties);
 pcddFoam::dragModel drag(pcddProperties);
 

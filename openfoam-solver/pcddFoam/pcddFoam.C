@@ -28,6 +28,7 @@ Description
 
 #include "halfCellFaces.H"
 #include "particleMeshCoupling.H"
+#include "gasAtLastParticles.H"
 #include "kernelPorosity.H"
 #include "pcddDragModel.H"
 #include "knownEntries.H"
@@ -151,6 +152,12 @@ int main(int argc, char *argv[])
         }
     }
     particleSources->finish();
+    if (concurrentScheme)
+    {
+        Info<< "pcddFoam: concurrent scheme: " << concurrentReused << " of "
+            << concurrentSteps << " steps sent the gas at the last step's particles before"
+            << " mapping the new ones" << endl;
+    }
 
     Info<< "End\n" << endl;
 

@@ -75,6 +75,27 @@ if (particleSource)
     }
     if (concurrentScheme)
     {
+        // What the next step sends the DEM first if it holds its particles (see
+        // updateParticles.H): the gas after this step at these particles. Not across a write
+        // time, where a resumed run starts without it.
+        if (runTime.writeTime())
+        {
+            lastGas.clear();
+        }
+        else
+        {
+            static List<bool> overlaps;  // kept across steps (see updateParticles.H)
+            overlaps.setSize(n);
+            for (label i = 0; i < n; ++i)
+            {
+                overlaps[i] = coupling.overlapsMesh(i);
+            }
+            lastGas.store
+            (
+                set, Ui, gradPi, coupling.average(laminarTransport.nu()()),
+                drag.kernelPorosity() ? List<scalar>() : coupling.average(alpha), overlaps
+            );
+        }
         // The DEM has had this step's gas data since its start (sendGasConcurrent.H) and
         // integrated the interval meanwhile: its impulses of the step.
         pcddFoam::sourceAwaitImpulses(*particleSource, runTime);

@@ -10,24 +10,41 @@ if (particleSource)
 {
     const pcdd::foam::ParticleSet& set =
         pcddFoam::sourceParticles(*particleSource, runTime);
-    coupling.update(set);
-    porosityStats = coupling.porosity(alpha, alpha2D.get(), alphaMin);
-    alphaf = fvc::interpolate(alpha);
-    alphaPhi = alphaf*phi;
-    if (porosityStats.clampedCells)
+    // Concurrent scheme, the same particles as the last step: the DEM is sent the gas at the
+    // particles of the last step (lastGas, createParticles.H) before the new state is mapped,
+    // so that it waits only for β_i, not for the overlaps (the gas maps while the DEM
+    // integrates). Otherwise the new state is mapped first, as the sequential scheme does.
+    const bool reuse = concurrentScheme && lastGas.matches(set);
+    const auto mapParticles = [&]()
     {
-        Info<< "pcddFoam: porosity clamped to alphaMin " << alphaMin
-            << " in " << porosityStats.clampedCells << " cells" << endl;
+        coupling.update(set);
+        porosityStats = coupling.porosity(alpha, alpha2D.get(), alphaMin);
+        alphaf = fvc::interpolate(alpha);
+        alphaPhi = alphaf*phi;
+        if (porosityStats.clampedCells)
+        {
+            Info<< "pcddFoam: porosity clamped to alphaMin " << alphaMin
+                << " in " << porosityStats.clampedCells << " cells" << endl;
+        }
+        if (porosityStats.particlesOutside)
+        {
+            WarningInFunction
+                << porosityStats.particlesOutside
+                << " particles overlap no cell of the mesh: their drag is lost"
+                << endl;
+        }
+    };
+    if (concurrentScheme)
+    {
+        ++concurrentSteps;
+        if (reuse) ++concurrentReused;
     }
-    if (porosityStats.particlesOutside)
+    if (!reuse)
     {
-        WarningInFunction
-            << porosityStats.particlesOutside
-            << " particles overlap no cell of the mesh: their drag is lost"
-            << endl;
+        mapParticles();
     }
 
-    const label n = coupling.nParticles();
+    const label n = label(set.size());
     const std::vector<double>* epsKernel = &set.kernel_porosity;
     if (drag.kernelPorosity() && set.kernel_porosity.size() != std::size_t(n))
     {
@@ -48,6 +65,7 @@ if (particleSource)
     // u, ν and (a drag law fed the cell porosity) ε at the particles, one reduction.
     static List<vector> Ui;
     static List<scalar> epsCell, nuI;
+    if (!reuse)
     {
         const tmp<volScalarField> tnu(laminarTransport.nu());
         if (drag.kernelPorosity())
@@ -60,6 +78,9 @@ if (particleSource)
         }
     }
 
+    const List<vector>& uAt = reuse ? lastGas.U() : Ui;
+    const List<scalar>& nuAt = reuse ? lastGas.nu() : nuI;
+    const List<scalar>& epsCellAt = reuse ? lastGas.epsCell() : epsCell;
     static List<scalar> betaI;
     static List<vector> betaV;
     betaI.setSize(n);
@@ -67,16 +88,10 @@ if (particleSource)
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.porosity.resize(n);
     gasAtParticles.beta.resize(n);
-    // Kd = Σ_i w_ic β_i / (ρ V'_c), KdUp = Σ_i w_ic β_i v_i / (ρ V'_c): β_i and β_i v_i
-    // deposited in this loop (deposit()'s numbers; no pass of their own).
-    scalarField& kd = Kd.primitiveFieldRef();
-    vectorField& kdUp = KdUp.primitiveFieldRef();
-    kd = 0;
-    kdUp = Zero;
     for (label i = 0; i < n; ++i)
     {
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
-        if (!coupling.overlapsMesh(i))
+        if (reuse ? !lastGas.overlapsMesh(i) : !coupling.overlapsMesh(i))
         {
             // Outside the mesh (warned above): no gas, no drag (the gas could not receive its
             // reaction). Its cell porosity would be 0, which no drag law accepts.
@@ -87,19 +102,36 @@ if (particleSource)
             continue;
         }
         const scalar eps =
-            drag.kernelPorosity() ? (*epsKernel)[i] : epsCell[i];
+            drag.kernelPorosity() ? (*epsKernel)[i] : epsCellAt[i];
         const scalar rho = rhoGas.value();
-        betaI[i] = drag.beta(i, eps, mag(Ui[i] - v), set.diameter[i], rho, rho*nuI[i]);
+        betaI[i] = drag.beta(i, eps, mag(uAt[i] - v), set.diameter[i], rho, rho*nuAt[i]);
         betaV[i] = betaI[i]*v;
         gasAtParticles.porosity[i] = eps;
         gasAtParticles.beta[i] = betaI[i];
-        coupling.depositParticle(i, betaI[i], kd, betaV[i], kdUp);
     }
 
     if (concurrentScheme)
     {
         // As soon as β_i is known: the matrix coefficients below are not needed by the DEM.
         #include "sendGasConcurrent.H"
+    }
+    if (reuse)
+    {
+        mapParticles();
+    }
+
+    // Kd = Σ_i w_ic β_i / (ρ V'_c), KdUp = Σ_i w_ic β_i v_i / (ρ V'_c), with this step's
+    // overlap weights (a particle that overlaps no cell now deposits nothing: warned above).
+    scalarField& kd = Kd.primitiveFieldRef();
+    vectorField& kdUp = KdUp.primitiveFieldRef();
+    kd = 0;
+    kdUp = Zero;
+    for (label i = 0; i < n; ++i)
+    {
+        if (coupling.overlapsMesh(i))
+        {
+            coupling.depositParticle(i, betaI[i], kd, betaV[i], kdUp);
+        }
     }
 
     const scalarField rhoV(rhoGas.value()*coupling.couplingVolume());

@@ -136,6 +136,7 @@ void InProcessParticleSource::advance(const coupling::ParticleState& local,
     set_.kernel_porosity[c] = p[7];
   }
   ++set_.revision;  // the particles moved
+  ++set_.membership;  // not compared here: taken as possibly other particles every step
   impulse_.assign(m, Vec3{0.0, 0.0, 0.0});
   have_gas_ = false;
   in_step_ = true;

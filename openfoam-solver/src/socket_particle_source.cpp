@@ -16,11 +16,13 @@ namespace foam {
 
 namespace {
 
-// Fields of one particle in the broadcast of a ParticleSet: x y z vx vy vz d eps.
-constexpr std::size_t kStateFields = 8;
+// Fields of one particle in the broadcast of a ParticleSet: x y z vx vy vz d eps, and the id
+// (its 8 bytes in a double's slot).
+constexpr std::size_t kStateFields = 9;
 // The set's positions, velocities and impulses are copied from and to the messages' x,y,z
 // arrays as bytes.
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three contiguous doubles");
+static_assert(sizeof(std::int64_t) == sizeof(double), "an id fits a double's slot");
 
 }  // namespace
 
@@ -97,7 +99,8 @@ void SocketParticleSource::receive_state() {
   std::vector<double>& packed = packed_state_;
   // Serial (no broadcast): the message is copied straight into the particle set, each array
   // once (a memcpy: the set's Vec3 arrays have the message's x,y,z layout). Replicated over
-  // processes: packed (8 values per particle), broadcast and unpacked on every process.
+  // processes: packed (n, the membership counter, 9 values per particle), broadcast and
+  // unpacked on every process.
   const bool replicated = static_cast<bool>(replication_.broadcast);
   std::size_t n = 0;
   if (replication_.master) {
@@ -122,21 +125,25 @@ void SocketParticleSource::receive_state() {
                                         " twice in one particle state");
         }
       }
+      if (!same_ids) ++set_.membership;
       if (replicated) {
-        packed.resize(1 + kStateFields * n);
+        packed.resize(2 + kStateFields * n);
         packed[0] = static_cast<double>(n);
+        packed[1] = static_cast<double>(set_.membership);
         for (std::size_t i = 0; i < n; ++i) {
-          double* p = &packed[1 + kStateFields * i];
+          double* p = &packed[2 + kStateFields * i];
           std::memcpy(p, s.position + 3 * sizeof(double) * i, 3 * sizeof(double));
           std::memcpy(p + 3, s.velocity + 3 * sizeof(double) * i, 3 * sizeof(double));
           std::memcpy(p + 6, s.diameter + sizeof(double) * i, sizeof(double));
           std::memcpy(p + 7, s.porosity + sizeof(double) * i, sizeof(double));
+          std::memcpy(p + 8, &ids_[i], sizeof(double));  // the id's bytes
         }
       } else {
         set_.position.resize(n);
         set_.velocity.resize(n);
         set_.diameter.resize(n);
         set_.kernel_porosity.resize(n);
+        if (!same_ids) set_.id = ids_;
         if (n) {
           std::memcpy(set_.position.data(), s.position, n * sizeof(Vec3));
           std::memcpy(set_.velocity.data(), s.velocity, n * sizeof(Vec3));
@@ -159,16 +166,19 @@ void SocketParticleSource::receive_state() {
   if (replicated) {
     broadcast(packed);
     n = static_cast<std::size_t>(packed.at(0));
+    set_.membership = static_cast<std::size_t>(packed.at(1));
     set_.position.resize(n);
     set_.velocity.resize(n);
     set_.diameter.resize(n);
     set_.kernel_porosity.resize(n);
+    set_.id.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const double* p = &packed[1 + kStateFields * i];
+      const double* p = &packed[2 + kStateFields * i];
       set_.position[i] = {p[0], p[1], p[2]};
       set_.velocity[i] = {p[3], p[4], p[5]};
       set_.diameter[i] = p[6];
       set_.kernel_porosity[i] = p[7];
+      std::memcpy(&set_.id[i], p + 8, sizeof(double));
     }
   }
   ++set_.revision;  // the particles moved

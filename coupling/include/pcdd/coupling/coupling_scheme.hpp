@@ -6,10 +6,11 @@
 //   sequential  the gas solves step k on the particle state at t_k, then the DEM integrates
 //               interval k on that solution (β_i, u_i^k+1, ∇p^k+1 at the particles): the two
 //               programs take turns, one waits while the other works.
-//   concurrent  the gas interpolates its fields at t_k at the particles of t_k and sends them
-//               (β_i, u_i^k, ∇p^k) at once, then solves step k while the DEM integrates interval
-//               k on them: both work at the same time, the DEM one interval behind the gas (a
-//               staggered partitioned scheme, first order in Δt_CFD like the sequential one).
+//   concurrent  on the particle state at t_k the gas sends at once β_i, u_i^k and ∇p^k (its
+//               fields at t_k, interpolated at the particles' positions of the last step), then
+//               solves step k while the DEM integrates interval k on them: both work at the
+//               same time, the DEM one interval behind the gas (a staggered partitioned scheme,
+//               first order in Δt_CFD like the sequential one).
 //
 // The messages are the same, in the same order (particles, fluid, momentum per interval); only
 // the moment the gas sends its fluid message and what it holds differ. So the DEM side needs

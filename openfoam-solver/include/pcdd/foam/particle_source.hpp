@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <cstdint>
 #include <vector>
 
 namespace pcdd {
@@ -24,9 +25,16 @@ struct ParticleSet {
   // Kernel porosity ε_i (doc/design.md §1.1) when the source computes it (e.g. LIGGGHTS); empty
   // otherwise. Used when a drag law is fed "porosity kernel".
   std::vector<double> kernel_porosity;
+  // The source's particle ids (the DEM's atom ids) when it has them; empty otherwise.
+  std::vector<std::int64_t> id;
   // Bumped by the source whenever positions or diameters change, so that the gas side
   // recomputes overlaps only then (a fixed bed keeps 0).
   std::size_t revision = 0;
+  // Bumped by the source whenever the particles themselves may differ from the last set (one
+  // added or removed, the order changed): the same value means the same particles in the same
+  // order, with new positions. A fixed bed keeps 0. (The concurrent coupling scheme reuses the
+  // gas at the last step's particles only then: pcddFoam/updateParticles.H.)
+  std::size_t membership = 0;
 
   std::size_t size() const { return diameter.size(); }
 };
