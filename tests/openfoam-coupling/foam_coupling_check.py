@@ -178,6 +178,36 @@ def settling(scheme=None):
                           ("log.liggghts.screen", f"coupling scheme {scheme}")):
             if line not in text(case, log):
                 fail(f"{log} does not say '{line}'")
+    if scheme == "concurrent":
+        reused_steps(case)
+
+
+def reused_steps(case):
+    """The concurrent scheme sends the gas at the last step's particles first whenever it holds
+    them: every step but the first and those right after a write time (the particle is the same
+    throughout). Counted from the case's controlDict (writeControl timeStep)."""
+    control = text(case, "system/controlDict")
+
+    def entry(key):
+        m = re.search(rf"(?m)^{key}\s+([^;]+);", control)
+        if not m:
+            fail(f"system/controlDict has no '{key}'")
+        return m.group(1).strip()
+    if entry("writeControl") != "timeStep":
+        fail("the settling case no longer writes by timeStep: count its write times otherwise")
+    steps = round(float(entry("endTime")) / float(entry("deltaT")))
+    after_write = (steps - 1) // int(entry("writeInterval"))
+    m = re.search(r"concurrent scheme: (\d+) of (\d+) steps sent the gas at the last step's "
+                  r"particles", text(case, "log.pcddFoam"))
+    if not m:
+        fail("log.pcddFoam does not count the concurrent scheme's steps")
+    got = (int(m.group(1)), int(m.group(2)))
+    want = (steps - 1 - after_write, steps)
+    print(f"concurrent: {got[0]} of {got[1]} steps sent the last step's gas first (expected "
+          f"{want[0]} of {want[1]}: all but the first and the {after_write} after a write time)")
+    if got != want:
+        fail(f"the concurrent scheme reused the last step's gas in {got[0]} of {got[1]} steps, "
+             f"expected {want[0]} of {want[1]}")
 
 
 def coupled_run(case, nsteps, nprocs=1):
