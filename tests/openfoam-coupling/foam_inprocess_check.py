@@ -106,7 +106,10 @@ def riser_case(name, transport, nsteps, seed=1, dump_every=None):
             "    demInput        \"in.microRiser\";\n    demLog          \"log.liggghts\";\n"
             "    demVariables\n    {\n"
             f"        nsteps      {nsteps};\n        dump_every  {dump_every};\n"
-            f"        vtk_every   {100 * nsteps};\n    }}\n}}" + text_[b:])
+            f"        vtk_every   {100 * nsteps};\n"
+            # A word and a quoted string, as the input's own defaults: they reach the script as
+            # its characters (a quoted f_"eps" or '"rule refeed"' would stop it).
+            "        eps_id      eps;\n        feed_keywords \"rule refeed\";\n    }\n}" + text_[b:])
     r = subprocess.run([PY, MAKE, "randomslab", "riser.data", str(N_PARTICLES), "2.5e-3",
                         "10e-3", "54e-6", str(seed)], cwd=case, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True, timeout=60)

@@ -103,7 +103,13 @@ inProcessDem::inProcessDem
             }
             else if (t.isStringType())
             {
-                value << t.stringToken();
+                // The characters themselves: an Ostream writes a string in quotes, which the
+                // input script would then see (f_"eps", '"rule refeed"').
+                demRun_.variables.emplace_back
+                (
+                    std::string(e.keyword()), std::string(t.stringToken())
+                );
+                continue;
             }
             else
             {
