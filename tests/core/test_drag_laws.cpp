@@ -1,22 +1,43 @@
 // Drag laws vs values worked by hand from each PUBLISHED formula (not from the β rewriting
-// in core/src/drag_*.cpp). The literals were computed with python3 from:
-//   SchillerNaumann  F = (π d²/8) C_d ρ w²,  C_d = 24/Re (1 + 0.15 Re^0.687) | 0.44 (Re >= 1000)
-//   PCDD             F = (π d²/8) C_d ρ w² ε²,
-//                    C_d = 24 μ ε^−3.7/(ρ w d) + 3.6 μ^0.313 ε^−4.387/(ρ w d)^0.313   (doc/design.md §1.2)
-//   WenYu            K = 0.75 C_d(Re_s) ε φ ρ w ε^−2.65 / d,  Re_s = ε Re,  β = K V_p/φ
-//   Ergun            K = 150 φ² μ/(ε d²) + 1.75 φ ρ w / d,  β = K V_p/φ
-//   Gidaspow         Ergun for ε < 0.8, WenYu otherwise
-//   DiFelice         F = (π d²/8) C_d ρ ε² w² ε^−χ,  C_d = (0.63 + 4.8/√Re_s)²,
+// in core/src/drag_*.cpp). The formulas, with their sources (the form as written in each law's
+// header core/include/pcdd/drag/<Law>.hpp, which gives the β conversion):
+//   SchillerNaumann  Schiller & Naumann, Z. Ver. Dtsch. Ing. 77 (1933) 318, in the CFD form of
+//                    Gidaspow (1994): F = (π d²/8) C_d ρ w²,
+//                    C_d = 24/Re (1 + 0.15 Re^0.687) | 0.44 (Re >= 1000)
+//   PCDD             doc/design.md §1.2: F = (π d²/8) C_d ρ w² ε²,
+//                    C_d = 24 μ ε^−3.7/(ρ w d) + 3.6 μ^0.313 ε^−4.387/(ρ w d)^0.313
+//   WenYu            Wen & Yu, Chem. Eng. Prog. Symp. Ser. 62 (1966) 100, as in Gidaspow,
+//                    "Multiphase Flow and Fluidization" (1994) and MFiX WEN_YU:
+//                    K = 0.75 C_d(Re_s) ε φ ρ w ε^−2.65 / d,  Re_s = ε Re,  β = K V_p/φ
+//   Ergun            Ergun, Chem. Eng. Prog. 48 (1952) 89, as exchange coefficient (Gidaspow
+//                    1994): K = 150 φ² μ/(ε d²) + 1.75 φ ρ w / d,  β = K V_p/φ
+//   Gidaspow         Ding & Gidaspow, AIChE J. 36 (1990) 523: Ergun for ε < 0.8, WenYu otherwise
+//   DiFelice         Di Felice, Int. J. Multiphase Flow 20 (1994) 153, per particle (model A):
+//                    F = (π d²/8) C_d ρ ε² w² ε^−χ,  C_d = (0.63 + 4.8/√Re_s)²,
 //                    χ = 3.7 − 0.65 exp(−(1.5 − log10 Re_s)²/2)
-//   KochHill         MFiX DRAG_TYPE KOCH_HILL: K = 18 μ ε² φ F/d² with F(φ, Re = ε Re/2) of
-//                    Benyahia et al. (2006), branch by branch; β = K V_p/φ
-//   Beetstra         F_d = 3π μ d ε w F, F = 10φ/ε² + ε²(1 + 1.5√φ)
+//   KochHill         Hill, Koch & Ladd, J. Fluid Mech. 448 (2001) 213 and 243, extended by
+//                    Benyahia, Syamlal & O'Brien, Powder Technol. 162 (2006) 166, as MFiX
+//                    DRAG_TYPE KOCH_HILL: K = 18 μ ε² φ F/d² with F(φ, Re = ε Re/2),
+//                    branch by branch; β = K V_p/φ
+//   Beetstra         Beetstra, van der Hoef & Kuipers, AIChE J. 53 (2007) 489, monodisperse:
+//                    F_d = 3π μ d ε w F, F = 10φ/ε² + ε²(1 + 1.5√φ)
 //                    + 0.413 Re_s/(24 ε²) (1/ε + 3εφ + 8.4 Re_s^−0.343)/(1 + 10^(3φ) Re_s^−(1+4φ)/2)
-// with ρ = 1.28 kg/m³, μ = 1.7e-5 Pa s, V_p = π d³/6, Re = ρ w d/μ; the points cover
-// Re ≈ 0.4, 4, 12 and 1506 and each law's branches (KochHill: φ <= 0.01 both sides of
-// Re_1, φ > 0.01 both sides of Re_2, φ >= 0.4).
+// with ρ = 1.28 kg/m³, μ = 1.7e-5 Pa s, V_p = π d³/6, Re = ρ w d/μ (w the slip), φ = 1 − ε.
+// Two tables of literals, both computed once with python3 from these formulas, printed with
+// repr() (17 significant digits):
+//   kHandValues  points covering Re ≈ 0.4, 4, 12 and 1506 and each law's branches (KochHill:
+//                φ <= 0.01 both sides of Re_1, φ > 0.01 both sides of Re_2, φ >= 0.4);
+//   kGridValues  every law on the grid of the stability matrix (tests/stability/): d = 54 µm in
+//                the riser gas, ε = 0.2 (the gas side's alphaMin), 0.36 (the kernel porosity
+//                floor), 0.5, just below and at 0.8 (Gidaspow's switch, from both sides),
+//                1 − 66/(720·2.5³) (a lone particle's kernel porosity) and 1, slip 0 (the Stokes
+//                limit), 1e-3, 0.1, 1.7 (the riser's gas) and 30 m/s. Computed with the
+//                stability matrix's own Python formula of each law (its beta_law, which checked
+//                pcdd::core on this grid until issue 15 moved the check here); pcdd::core agreed
+//                with it to 7.7e-16 relative at every point.
 // The laws are those of the registry (pcdd::drag_law_names); every one must have rows in
-// kHandValues and kStokesLimits below, or EveryLawHasReferenceValues fails naming it.
+// kHandValues and kStokesLimits and one block in kGridValues below, or
+// EveryLawHasReferenceValues fails naming it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,6 +104,109 @@ TEST(DragLaws, MatchHandWorkedPublishedValues) {
     // Same formula, different algebra: agreement to rounding.
     EXPECT_NEAR(b, v.beta, 1e-12 * v.beta) << v.law << " at eps=" << v.eps << " slip=" << v.slip;
   }
+}
+
+// The stability matrix's grid (see the top of the file), ε major, slip minor. Compared at 1e-12
+// relative, as kHandValues (the matrix compared at 1e-10); Ergun's 0 at ε = 1, zero slip is
+// compared exactly: a packed-bed law has no drag on a lone particle at rest.
+struct GridValues {
+  const char* law;
+  double beta[7][5];
+};
+
+const double kGridPorosity[] = {0.2, 0.36, 0.5, 0.7999999990000001, 0.8, 0.9941333333333333, 1.0};
+const double kGridSlip[] = {0.0, 0.001, 0.1, 1.7, 30.0};
+const GridValues kGridValues[] = {
+    {"SchillerNaumann",
+     {
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+     }},
+    {"PCDD",
+     {
+         {1.3346359410195412e-07, 1.3484123434645359e-07, 1.6605745600705748e-07, 3.617364278713912e-07, 1.7737440987530573e-06},
+         {4.9135972644117696e-08, 4.947466106680054e-08, 5.714906874947471e-08, 1.0525611454575237e-07, 4.523936584556547e-07},
+         {2.811025603236805e-08, 2.8264871529258734e-08, 3.1768334528670225e-08, 5.372980203563542e-08, 2.122024283388475e-07},
+         {1.2643311314763995e-08, 1.2693663534772611e-08, 1.383460440606919e-08, 2.0986595415124347e-08, 7.259493161317068e-08},
+         {1.2643311287896959e-08, 1.2693663507755336e-08, 1.3834604375647633e-08, 2.0986595363363034e-08, 7.2594931407423e-08},
+         {8.738923297091168e-09, 8.768900704814642e-09, 9.448164691216448e-09, 1.3706132869707494e-08, 4.4431374693687296e-08},
+         {8.65194616798629e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795818e-08},
+     }},
+    {"WenYu",
+     {
+         {6.157215019672528e-07, 6.164177637204837e-07, 6.321944959330022e-07, 7.31090985466221e-07, 1.444722095205437e-06},
+         {1.2969169956849343e-07, 1.299113199349273e-07, 1.3488774107764303e-07, 1.660824507820367e-07, 3.9118159645860413e-07},
+         {5.4305435034086186e-08, 5.4420678497673697e-08, 5.7032002839167894e-08, 7.340109670015791e-08, 1.915194917269089e-07},
+         {1.5628789597425417e-08, 1.567459627336803e-08, 1.671253876631519e-08, 2.3218884155659014e-08, 7.016828046344663e-08},
+         {1.5628789545655054e-08, 1.567459622148527e-08, 1.6712538711885582e-08, 2.3218884085264454e-08, 7.016828027785e-08},
+         {8.78790843834702e-09, 8.817811151888498e-09, 9.495382628107668e-09, 1.3742741301835141e-08, 4.439142557868718e-08},
+         {8.651946167986292e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795817e-08},
+     }},
+    {"Ergun",
+     {
+         {2.88398205599543e-07, 2.8840162566296944e-07, 2.887402119421834e-07, 2.942123134244298e-07, 3.9100010839166276e-07},
+         {1.2817698026646357e-07, 1.2818040032988997e-07, 1.2851898660910398e-07, 1.3399108809135036e-07, 2.3077888305858334e-07},
+         {7.209955139988575e-08, 7.210297146331215e-08, 7.244155774252616e-08, 7.791365922477254e-08, 1.747014541920055e-07},
+         {1.8024887962626976e-08, 1.802830802605338e-08, 1.8366894305267376e-08, 2.3838995787513763e-08, 1.2062679075474674e-07},
+         {1.8024887849971435e-08, 1.802830791339784e-08, 1.8366894192611835e-08, 2.3838995674858222e-08, 1.206267906420912e-07},
+         {4.254801852997564e-10, 4.289002487261604e-10, 7.674865279401557e-10, 6.239588010186543e-09, 1.0302738297741953e-07},
+         {0.0, 3.4200634264039927e-12, 3.420063426403993e-10, 5.814107824886787e-09, 1.0260190279211977e-07},
+     }},
+    {"Gidaspow",
+     {
+         {2.88398205599543e-07, 2.8840162566296944e-07, 2.887402119421834e-07, 2.942123134244298e-07, 3.9100010839166276e-07},
+         {1.2817698026646357e-07, 1.2818040032988997e-07, 1.2851898660910398e-07, 1.3399108809135036e-07, 2.3077888305858334e-07},
+         {7.209955139988575e-08, 7.210297146331215e-08, 7.244155774252616e-08, 7.791365922477254e-08, 1.747014541920055e-07},
+         {1.8024887962626976e-08, 1.802830802605338e-08, 1.8366894305267376e-08, 2.3838995787513763e-08, 1.2062679075474674e-07},
+         {1.5628789545655054e-08, 1.567459622148527e-08, 1.6712538711885582e-08, 2.3218884085264454e-08, 7.016828027785e-08},
+         {8.78790843834702e-09, 8.817811151888498e-09, 9.495382628107668e-09, 1.3742741301835141e-08, 4.439142557868718e-08},
+         {8.651946167986292e-09, 8.681505486744724e-09, 9.351295912934715e-09, 1.3549879053021738e-08, 4.384660201795817e-08},
+     }},
+    {"DiFelice",
+     {
+         {6.406252516893802e-07, 6.454116505660432e-07, 6.647166596950841e-07, 5.635172214635426e-07, 6.154648879667184e-07},
+         {1.310292603843139e-07, 1.323411613162765e-07, 1.3836342315095078e-07, 1.330546929749014e-07, 2.3737946130857596e-07},
+         {5.3971691582146666e-08, 5.460860982064964e-08, 5.812883636492591e-08, 6.288545234864758e-08, 1.4359709507282227e-07},
+         {1.517197359668176e-08, 1.5399176966450035e-08, 1.717933290757218e-08, 2.33019479048415e-08, 7.03563097411198e-08},
+         {1.517197354547635e-08, 1.539917691462354e-08, 1.717933285265028e-08, 2.3301947846236695e-08, 7.035630960643638e-08},
+         {8.438874428521512e-09, 8.580281221767695e-09, 9.89968634934803e-09, 1.5197881760547763e-08, 5.0297914286316734e-08},
+         {8.305868321266838e-09, 8.445474705823751e-09, 9.75428991783079e-09, 1.50269804757041e-08, 4.983822455879361e-08},
+     }},
+    {"KochHill",
+     {
+         {3.460778467194516e-07, 3.460778470385734e-07, 3.4608103793763227e-07, 3.470001087736733e-07, 6.332874829822767e-07},
+         {1.5381237631975628e-07, 1.5381237689909042e-07, 1.538181696612566e-07, 1.5548665201335512e-07, 2.532684007064494e-07},
+         {8.651946167986291e-08, 8.651946230215603e-08, 8.652568461109888e-08, 8.831788880705792e-08, 1.4691753749991266e-07},
+         {3.016652779666756e-08, 3.016652948375124e-08, 3.018339863355931e-08, 3.504219965838398e-08, 8.156864091911174e-08},
+         {3.016652769449319e-08, 3.016652938157689e-08, 3.018339853146048e-08, 3.504219957803989e-08, 8.156864080336639e-08},
+         {8.550727780375806e-09, 8.55720820996987e-09, 9.198770739782117e-09, 1.1495105832467142e-08, 3.211172915082098e-08},
+         {8.65194616798629e-09, 8.65259115286207e-09, 8.716444655564355e-09, 9.748420456813369e-09, 2.800149244140531e-08},
+     }},
+    {"Beetstra",
+     {
+         {3.4623992471968805e-07, 3.462399247197678e-07, 3.462399561447991e-07, 3.4634421150337214e-07, 4.614334474381497e-07},
+         {1.547004397606661e-07, 1.5470043976605822e-07, 1.547009085379545e-07, 1.552684655245707e-07, 2.499445555679755e-07},
+         {8.874805178945695e-08, 8.874805191781608e-08, 8.87510711530778e-08, 9.017991359296704e-08, 1.705062957222379e-07},
+         {2.9031259761397473e-08, 2.9031313754632973e-08, 2.9102637595999582e-08, 3.2584558747975344e-08, 8.832421632501588e-08},
+         {2.903125964653705e-08, 2.9031313639773575e-08, 2.9102637481767504e-08, 3.258455863768753e-08, 8.83242161359682e-08},
+         {9.987780125456026e-09, 9.989636175698805e-09, 1.0272377284894908e-08, 1.3960897274500785e-08, 5.405718437851528e-08},
+         {8.65194616798629e-09, 8.653996542830057e-09, 8.94510716927204e-09, 1.2624170357089135e-08, 5.2230674027886894e-08},
+     }},
+};
+
+TEST(DragLaws, MatchPublishedValuesOnTheStabilityGrid) {
+  for (const GridValues& g : kGridValues)
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 5; ++j) {
+        const double b = beta(g.law, input(kGridPorosity[i], kGridSlip[j]));
+        EXPECT_NEAR(b, g.beta[i][j], 1e-12 * g.beta[i][j])
+            << g.law << " at eps=" << kGridPorosity[i] << " slip=" << kGridSlip[j];
+      }
 }
 
 // The registry is the one list: sorted, no name twice, each name selecting the law of that
@@ -270,9 +394,13 @@ TEST(DragLaws, EveryLawHasReferenceValues) {
                                      [&](const Limit& l) { return n == l.law; });
     EXPECT_GE(hand, 1) << "drag law " << n << " has no row in kHandValues (tests/core/test_drag_laws.cpp)";
     EXPECT_GE(limit, 1) << "drag law " << n << " has no row in kStokesLimits (tests/core/test_drag_laws.cpp)";
+    const auto grid = std::count_if(std::begin(kGridValues), std::end(kGridValues),
+                                    [&](const GridValues& g) { return n == g.law; });
+    EXPECT_EQ(grid, 1) << "drag law " << n << " needs one block in kGridValues (tests/core/test_drag_laws.cpp)";
   }
   for (const HandValue& v : kHandValues) EXPECT_NO_THROW(pcdd::make_drag_law(v.law)) << v.law;
   for (const Limit& l : kStokesLimits) EXPECT_NO_THROW(pcdd::make_drag_law(l.law)) << l.law;
+  for (const GridValues& g : kGridValues) EXPECT_NO_THROW(pcdd::make_drag_law(g.law)) << g.law;
 }
 
 // Ergun's β in the model-A fixed-bed balance, −∇p = n β |w| / ε with n = φ/V_p and
