@@ -2,8 +2,8 @@
 # LIGGGHTS inputs it writes, coupled runs with uniform_gas_peer or a short pcddFoam run),
 # classifies the outcome against the case's expectation with checks from independent physics
 # (energy bounded by the initial energy + the work of gravity, momentum of a collision without
-# gravity, closed-form relaxation and terminal velocities, each drag law's own formula, the
-# start-up error naming the limit, the value and the largest safe setting) and writes a results
+# gravity, closed-form relaxation and terminal velocities, each drag law finite from packing to
+# 1 (its values are tests/core/test_drag_laws.cpp's), the start-up error naming the limit, the value and the largest safe setting) and writes a results
 # JSON per group; render_table.py turns them into doc/stability.md. Each group is one ctest of
 # seconds.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,7 +1,8 @@
 // β of pcdd::core's drag laws for the stability matrix (tests/stability/stability_matrix.py):
 // reads lines "LAW EPS SLIP D RHO_G MU_G" from stdin and prints, per line, "LAW EPS SLIP BETA"
 // (%.17g) or "LAW EPS SLIP error: MESSAGE" when the law refuses the input. The script checks
-// the numbers against formulas it computes itself. `--list` prints the names of every law
+// that they are finite and uses them in the relaxation it expects of coupled runs; their
+// values are checked against the published formulas by tests/core/test_drag_laws.cpp. `--list` prints the names of every law
 // (pcdd::drag_law_names), one per line: the laws the script goes through.
 #include <cstdio>
 #include <exception>

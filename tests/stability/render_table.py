@@ -36,16 +36,17 @@ GROUPS = [
     ("drag", "Drag laws: porosity towards packing and towards 1, zero slip",
      "beta of every law of pcdd::core at porosities 0.2 (the gas side's alphaMin clamp), 0.36 "
      "(the kernel porosity floor), 0.5, just below and at 0.8 (Gidaspow's switch), 0.994 (a lone "
-     "particle's kernel porosity), 1, and slips 0 to 30 m/s (d 54 um, riser gas), against each "
-     "law's formula written in the script (Koch-Hill and Beetstra at zero slip only); then two "
-     "coupled runs per law with uniform_gas_peer: a particle at the gas velocity (zero slip, no "
+     "particle's kernel porosity), 1, and slips 0 to 30 m/s (d 54 um, riser gas): finite and "
+     "> 0, and eps = 0 refused (the values themselves are checked on this grid against each "
+     "law's published formula by tests/core/test_drag_laws.cpp); then two coupled runs per law with uniform_gas_peer: a particle at the gas velocity (zero slip, no "
      "gravity) stays there; at cell porosity 0.36 a particle at rest relaxes towards a 0.1 m/s gas "
      "as 0.1 (1 - exp(-dt beta/m)). The outcome column gives each law's limits."),
     ("porosity", "Kernel porosity towards packing and towards 1",
      "fix porosity/kernel (3D, h 2.5 d, lambda given) feeding PCDD drag through fix coupling/pcdd "
      "and uniform_gas_peer (porosity_source kernel), gas at 0.1 m/s, particles at rest, no "
      "gravity: every particle's epsilon_i against the kernel sum computed in the script, and its "
-     "velocity after one coupling interval against the PCDD formula at that epsilon_i."),
+     "velocity after one coupling interval against 0.1 (1 - exp(-dt beta/m)) with the law's "
+     "beta (pcdd::core) at that epsilon_i."),
     ("hamaker", "Hamaker constant up to 1e-18 J (Bond number ~1e4)",
      "Three touching 54 um spheres (gap H0, small velocities), fix cohesion/hamaker (H0 0.4 nm, "
      "s_max 1 um), kn 10 N/m, restitution 0.5, gravity, DEM only. fix cohesion/hamaker checks "

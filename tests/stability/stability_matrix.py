@@ -11,7 +11,9 @@ Each case expects either
          never exceeds the initial energy + the work of gravity (+ the energy the contact
          springs / van der Waals wells held at the start), the total momentum of a collision
          without gravity is conserved to round-off, velocities match closed-form or RK4
-         solutions of the particle equation with the drag law written out here, drag finite;
+         solutions of the particle equation (Schiller-Naumann written out here; for the other
+         laws their beta of pcdd::core, whose values tests/core/test_drag_laws.cpp checks
+         against the published formulas), drag finite;
   stops  the run stops at its start (no time step integrated) with an ERROR that names the
          limit, the value (compared with the formula computed here) and the largest safe
          setting.
@@ -75,65 +77,6 @@ def beta_sn(slip, d):
     if re < 1000.0:
         return 3 * PI * MU * d * (1 + 0.15 * re ** 0.687)
     return PI * d * d / 8.0 * 0.44 * RHO_G * slip
-
-
-def beta_law(law, eps, slip, d):
-    """Each drag law's beta [kg/s] from its published form (per particle, pressure-gradient force
-    separate: beta = K V_p / (1 - eps) for exchange coefficients K; Koch-Hill's normalised total
-    force F: beta = 3 pi mu d eps^2 F, Beetstra's normalised drag: beta = 3 pi mu d eps F)."""
-    phi = 1.0 - eps
-    s3 = 3 * PI * MU * d
-    if law == "SchillerNaumann":
-        return beta_sn(slip, d)
-    if law == "PCDD":  # C_d = 24/Re eps^-3.7 + 3.6 Re^-0.313 eps^-4.387, F = pi d^2/8 C_d rho |w| w eps^2
-        re = re_p(slip, d)
-        return s3 * (eps ** -1.7 + 0.15 * re ** 0.687 * eps ** -2.387)
-    if law == "WenYu":  # K = 3/4 C_d eps phi rho |w| / d eps^-2.65, C_d at Re_s = eps Re
-        re = re_p(slip, d, eps)
-        if re < 1000.0:  # C_d Re_s = 24 (1 + 0.15 Re_s^0.687); K V_p / phi
-            return 0.75 * 24 * (1 + 0.15 * re ** 0.687) * MU / (d * d) * eps ** -2.65 * mass(d, 1.0)
-        return 0.75 * 0.44 * eps * RHO_G * slip / d * eps ** -2.65 * mass(d, 1.0)
-    if law == "Ergun":  # K = 150 phi^2 mu/(eps d^2) + 1.75 phi rho |w|/d; beta = K V_p / phi
-        vp = mass(d, 1.0)
-        return 150 * phi * MU * vp / (eps * d * d) + 1.75 * RHO_G * slip * vp / d
-    if law == "Gidaspow":
-        return beta_law("Ergun" if eps < 0.8 else "WenYu", eps, slip, d)
-    if law == "DiFelice":  # F = pi d^2/8 C_d rho eps^2 |w| w eps^-chi, C_d = (0.63 + 4.8/sqrt(Re_s))^2
-        re = re_p(slip, d, eps)
-        if re == 0.0:
-            return PI * d * d / 8.0 * RHO_G * eps ** (2 - 3.7) * 23.04 * MU / (eps * RHO_G * d)
-        chi = 3.7 - 0.65 * math.exp(-(1.5 - math.log10(re)) ** 2 / 2)
-        cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
-        return PI * d * d / 8.0 * cd * RHO_G * eps ** (2 - chi) * slip
-    if law == "KochHill":  # Hill, Koch & Ladd 2001, Benyahia et al. 2006 (MFiX KOCH_HILL)
-        re = eps * RHO_G * slip * d / (2 * MU)
-        w = math.exp(-10 * (0.4 - phi) / phi) if phi > 0 else 0.0
-        plogp = phi * math.log(phi) if phi > 0 else 0.0
-        cz = 10 * phi / eps ** 3
-        if phi < 0.4:
-            f0 = (1 - w) * (1 + 3 * math.sqrt(phi / 2) + 135 / 64 * plogp + 17.14 * phi) / \
-                (1 + 0.681 * phi - 8.48 * phi ** 2 + 8.16 * phi ** 3) + w * cz
-            f2 = (1 - w) * (1 + 3 * math.sqrt(phi / 2) + 135 / 64 * plogp + 17.89 * phi) / \
-                (1 + 0.681 * phi - 11.03 * phi ** 2 + 15.41 * phi ** 3) + w * cz
-        else:
-            f0 = f2 = cz
-        f3 = 0.9351 * phi + 0.03667 if phi < 0.0953 else 0.0673 + 0.212 * phi + 0.0232 / eps ** 5
-        if phi <= 0.01:
-            re1 = (f2 - 1) / (3 / 8 - f3)
-            f = 1 + 3 / 8 * re if re <= re1 else f2 + f3 * re
-        else:
-            f1 = math.sqrt(2 / phi) / 40 if phi <= 0.1 else 0.11 + 5.1e-4 * math.exp(11.6 * phi)
-            re2 = (f3 + math.sqrt(f3 ** 2 - 4 * f1 * (f0 - f2))) / (2 * f1)
-            f = f0 + f1 * re ** 2 if re <= re2 else f2 + f3 * re
-        return s3 * eps ** 2 * f
-    if law == "Beetstra":  # Beetstra, van der Hoef & Kuipers 2007, monodisperse
-        re = eps * RHO_G * slip * d / MU
-        f = 10 * phi / eps ** 2 + eps ** 2 * (1 + 1.5 * math.sqrt(phi))
-        if re > 0:
-            f += 0.413 * re / (24 * eps ** 2) * (1 / eps + 3 * eps * phi + 8.4 * re ** -0.343) / \
-                (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2))
-        return s3 * eps * f
-    return None
 
 
 def terminal_velocity_sn(d, rho=RHO_P):
@@ -609,25 +552,14 @@ def group_drag():
         checks.append((f"beta finite and > 0 at eps {EPS_GRID[0]:g}..1, slip 0..30 m/s "
                        f"({len(EPS_GRID) * len(SLIP_GRID)} points; Ergun's 0 at eps 1, slip 0 "
                        f"excepted){': fails at ' + str(bad) if bad else ''}", not bad))
-        worst, compared = 0.0, 0
-        for e in EPS_GRID:
-            for sl in SLIP_GRID:
-                ref = beta_law(law, e, sl, D)
-                if ref is None:
-                    continue
-                compared += 1
-                got = b[(law, e, sl)]
-                worst = max(worst, abs(got - ref) / ref if ref else abs(got))
-        # A law of the registry without a formula in beta_law above is a failure, not a skip.
-        checks.append((f"beta = the law's formula written here at {compared} points: largest "
-                       f"relative difference {worst:.1e} (<= 1e-10)" if compared else
-                       f"no formula for {law} in beta_law (tests/stability/stability_matrix.py)",
-                       compared > 0 and worst <= 1e-10))
+        # beta's value is each law's business: tests/core/test_drag_laws.cpp checks every law on
+        # this grid against its published formula (kGridValues). Here: finite, refusals, runs.
         refused = b[(law, 0.0, 0.1)]
         checks.append(("eps = 0 refused with an error naming 'porosity'",
                        isinstance(refused, str) and "porosity" in refused))
         # Coupled: zero slip (particle at the gas velocity) stays there; at eps 0.36 (the
-        # kernel floor, cell porosity of the peer) a particle at rest relaxes as the law says.
+        # kernel floor, cell porosity of the peer) a particle at rest relaxes as the analytic
+        # drag step with pcdd::core's beta there says.
         name = "zero_slip_" + law
         u = (0.3, 0.0, -0.1)
         kw = dict(particles=[(0.0, 0.0, 0.0, D, u[0], u[1], u[2])], dt=dt, nsteps=10 * n, kn=1e-7,
@@ -645,14 +577,11 @@ def group_drag():
         r = run_coupled(os.path.join(ARGS.work, name), name,
                         ["--drag-law", law, "--cell-porosity", "0.36", "--gas-velocity", "0.1", "0", "0"],
                         n, **kw)
-        beta = beta_law(law, 0.36, 0.1, D)
-        src = "the formula here"
-        if beta is None:
-            beta, src = b[(law, 0.36, 0.1)], "pcdd::core (no formula here at slip > 0)"
-        v_ref = 0.1 * (1 - math.exp(-n * dt * beta / mass(D)))
+        v_ref = 0.1 * (1 - math.exp(-n * dt * b[(law, 0.36, 0.1)] / mass(D)))
         v = r["rows"][-1]["vx1"] if r["rows"] else float("nan")
         checks.append((f"coupled, cell porosity 0.36, gas 0.1 m/s: v after one interval "
-                       f"{v:.10g} vs 0.1 (1 - exp(-dt beta/m)) = {v_ref:.10g} m/s, beta from {src} (1e-9)",
+                       f"{v:.10g} vs 0.1 (1 - exp(-dt beta/m)) = {v_ref:.10g} m/s, beta of "
+                       f"pcdd::core at eps 0.36 (1e-9)",
                        r["rc"] == 0 and rel(v, v_ref) <= 1e-9))
         ok = all(p for _, p in checks)
         record("drag", law, "d 54 um, riser gas; eps 0.2 (cell alphaMin), 0.36 (kernel floor), 0.5, "
@@ -681,9 +610,10 @@ def read_dump(path):
 
 
 def kernel_drag_case(case, params, positions, lam, h, floor=0.36, law="PCDD"):
-    """Particles at rest in a gas moving at 0.1 m/s along x, PCDD on the kernel porosity of
-    fix porosity/kernel (lambda given); the porosity and the velocity after one coupling interval
-    of every particle against the kernel sum and the PCDD formula computed here."""
+    """Particles at rest in a gas moving at 0.1 m/s along x, a drag law (PCDD unless given) on
+    the kernel porosity of fix porosity/kernel (lambda given); the porosity of every particle
+    against the kernel sum computed here, and its velocity after one coupling interval against
+    the analytic drag step with the law's beta (pcdd::core, drag_probe) at that porosity."""
     dt, n, u = 1e-5, 10, 0.1
     name = case.replace(" ", "_")
     work = os.path.join(ARGS.work, name)
@@ -714,18 +644,13 @@ def kernel_drag_case(case, params, positions, lam, h, floor=0.36, law="PCDD"):
     checks.append((f"epsilon_i at the end = max(1 - lambda sum W V, {floor}) from the kernel sum here: "
                    f"largest difference {eps_err:.1e} (<= 1e-9)", eps_err <= 1e-9))
     v_err = 0.0
-    src = "the formula here"
-    if beta_law(law, 0.5, u, D) is None:
-        src = "pcdd::core (no formula here at slip > 0)"
-        probed = probe([(law, e, u) for e in eps_ref])
+    beta = probe([(law, e, u) for e in eps_ref])
     for a, e in zip(snap, eps_ref):
-        beta = beta_law(law, e, u, D)
-        if beta is None:
-            beta = probed[(law, e, u)]
-        v_ref = u * (1 - math.exp(-n * dt * beta / mass(D)))
+        v_ref = u * (1 - math.exp(-n * dt * beta[(law, e, u)] / mass(D)))
         v_err = max(v_err, rel(a["vx"], v_ref))
     checks.append((f"{law}: drag finite, every velocity after one interval = 0.1 (1 - exp(-dt "
-                   f"beta(eps_i)/m)), beta from {src} (largest relative difference {v_err:.1e} <= 1e-9)",
+                   f"beta(eps_i)/m)), beta of pcdd::core at the eps_i here (largest relative "
+                   f"difference {v_err:.1e} <= 1e-9)",
                    all(math.isfinite(a["vx"]) for a in snap) and v_err <= 1e-9))
     return r, checks, (clamped_ref, clamped_end)
 
