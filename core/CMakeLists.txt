@@ -1,10 +1,15 @@
-# pcdd::core — the physics, free of LIGGGHTS and OpenFOAM. Needs no library (its few vector
-# operations are pcdd/vec3.hpp).
+# pcdd::core — the physics, free of LIGGGHTS and OpenFOAM. Needs one library, Google Highway
+# (Debian's libhwy-dev), for the kernel pair sums' vector code (src/porosity_pair_sums.cpp):
+# one source compiled for every instruction set Highway targets, picked at run time, on any
+# CPU Highway supports. Its few 3-vector operations are pcdd/vec3.hpp.
+find_package(hwy REQUIRED CONFIG)
 file(GLOB PCDD_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pcdd_core ${PCDD_CORE_SOURCES})
 add_library(pcdd::core ALIAS pcdd_core)
 target_include_directories(pcdd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pcdd_core PRIVATE pcdd_warnings)
+# src/: porosity_pair_sums.cpp includes itself once per target (HWY_TARGET_INCLUDE).
+target_include_directories(pcdd_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pcdd_core PRIVATE pcdd_warnings hwy::hwy)
 
 # The drag-law registry (core/src/drag_law.cpp) compiles in drag_law_list.inc: one
 # PCDD_DRAG_LAW(<Law>) line for each PCDD_REGISTER_DRAG_LAW(<Law>) line of src/drag_*.cpp, sorted
@@ -39,16 +44,3 @@ endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/drag_law_list.inc
      CONTENT "${_pcdd_drag_list}" @ONLY)
 target_include_directories(pcdd_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# The kernel pair sums' AVX2 / AVX-512 code (core/src/porosity_pair_sums.cpp) is compiled on
-# x86 only; OFF compiles the portable scalar code alone, as on any other CPU.
-option(PCDD_X86_SIMD "Compile the x86 AVX2 / AVX-512 kernel pair sums (x86 only)" ON)
-if(NOT PCDD_X86_SIMD)
-  target_compile_definitions(pcdd_core PRIVATE PCDD_NO_X86_SIMD)
-endif()
-# The same library without the x86 code, built on every machine so that the fallback path of
-# a non-x86 CPU compiles and is tested here too (tests/core/test_kernel_portable.cpp).
-add_library(pcdd_core_portable STATIC ${PCDD_CORE_SOURCES})
-target_include_directories(pcdd_core_portable PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pcdd_core_portable PRIVATE pcdd_warnings)
-target_compile_definitions(pcdd_core_portable PRIVATE PCDD_NO_X86_SIMD)
-target_include_directories(pcdd_core_portable PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -44,30 +44,28 @@ double cell_edge(const std::array<double, 3>& lo, const std::array<double, 3>& h
   return std::clamp(edge, support / 3.0, support);
 }
 
-detail::PairSumIsa to_detail(PorositySimd s) {
+// The public names of the pair sums' code paths (porosity_pair_sums.hpp: Highway targets).
+// `automatic` is resolved to the best target the CPU has; where that has no name here (x86
+// without AVX2, Arm NEON or SVE), the estimator reports `automatic` and runs Highway's choice.
+std::int64_t to_detail(PorositySimd s) {
   switch (s) {
     case PorositySimd::scalar:
-      return detail::PairSumIsa::scalar;
+      return detail::kPairSumOneLane;
     case PorositySimd::avx2:
-      return detail::PairSumIsa::avx2;
+      return HWY_AVX2;
     case PorositySimd::avx512:
-      return detail::PairSumIsa::avx512;
+      return HWY_AVX3;
     case PorositySimd::automatic:
       break;
   }
-  return detail::best_pair_sum_isa();
+  return detail::best_pair_sum_target();
 }
 
-PorositySimd from_detail(detail::PairSumIsa s) {
-  switch (s) {
-    case detail::PairSumIsa::avx2:
-      return PorositySimd::avx2;
-    case detail::PairSumIsa::avx512:
-      return PorositySimd::avx512;
-    case detail::PairSumIsa::scalar:
-      break;
-  }
-  return PorositySimd::scalar;
+PorositySimd from_detail(std::int64_t target) {
+  if (target == detail::kPairSumOneLane || target == HWY_SCALAR) return PorositySimd::scalar;
+  if (target == HWY_AVX2) return PorositySimd::avx2;
+  if (target == HWY_AVX3) return PorositySimd::avx512;
+  return PorositySimd::automatic;
 }
 
 // Rows of cells around a point's own row and their trimmed half-widths: the forward rows of
@@ -128,7 +126,7 @@ void require_eval_within_total(std::size_t n_eval, std::size_t n_total) {
 }  // namespace
 
 KernelPorosityEstimator::KernelPorosityEstimator(PorosityOptions options)
-    : options_(std::move(options)), simd_(from_detail(detail::best_pair_sum_isa())) {
+    : options_(std::move(options)), simd_(from_detail(detail::best_pair_sum_target())) {
   const PorosityOptions& o = options_;
   kernel_ = kernel_index(o.kernel);
   if (o.dim != 2 && o.dim != 3)
@@ -263,7 +261,7 @@ void KernelPorosityEstimator::load_points(const double* xyz, const double* sizes
 const char* KernelPorosityEstimator::kernel_name() const { return pcdd::kernel_name(kernel_); }
 
 bool KernelPorosityEstimator::instruction_set_available(PorositySimd simd) {
-  return simd == PorositySimd::automatic || detail::pair_sum_isa_available(to_detail(simd));
+  return simd == PorositySimd::automatic || detail::pair_sum_target_available(to_detail(simd));
 }
 
 void KernelPorosityEstimator::set_instruction_set(PorositySimd simd) {
@@ -282,7 +280,7 @@ const char* porosity_simd_name(PorositySimd simd) {
     case PorositySimd::avx2:
       return "AVX2+FMA";
     case PorositySimd::avx512:
-      return "AVX-512F";
+      return "AVX-512 (F, VL, DQ, BW)";
   }
   return "?";
 }

@@ -1,12 +1,14 @@
 #pragma once
 // Internal to pcdd::core: the inner kernel sum of the porosity estimator (doc/design.md §1.1),
-// compiled once per instruction set and kernel (porosity_pair_sums.cpp; the kernels of
-// kernel_registry.hpp) and picked at run time, so that the library needs no -march flag and
-// still uses AVX2 / AVX-512 where the CPU has them. On other CPUs (no x86, or the CMake option
-// PCDD_X86_SIMD off) only the portable scalar code is compiled.
+// written once with Google Highway's portable vector operations and compiled for every
+// instruction set Highway targets on this CPU family (porosity_pair_sums.cpp): x86 SSSE3 /
+// SSE4 / AVX2 / AVX-512, Arm NEON / SVE, or its scalar fallback elsewhere; one of them is
+// picked at run time, so the library needs no -march flag.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "hwy/targets.h"  // the target bits (HWY_AVX2, HWY_AVX3, ...)
 
 #include "pcdd/cell_list.hpp"
 #include "pcdd/porosity_estimator.hpp"  // detail::ForwardRow
@@ -45,14 +47,20 @@ struct PairSumInput {
   std::vector<std::uint32_t>* scratch_index = nullptr;
 };
 
-constexpr std::size_t kPairSumPadding = 8;
+// Whole vectors are read past a run's end: the widest vector of any Highway target (SVE, RVV:
+// 2048 bits = 32 doubles).
+constexpr std::size_t kPairSumPadding = 32;
 
-enum class PairSumIsa { scalar, avx2, avx512 };
-
-bool pair_sum_isa_available(PairSumIsa isa);
-// The fastest available (measured, bench/core/README.md).
-PairSumIsa best_pair_sum_isa();
-// `kernel`: index in Kernels (kernel_registry.hpp).
-void pair_sums(PairSumIsa isa, std::size_t kernel, int dim, const PairSumInput& in);
+// The code paths, as Highway target bits (hwy/targets.h), plus kPairSumOneLane: the same
+// algorithm on one lane of the baseline target, the reference the others are tested against.
+constexpr std::int64_t kPairSumOneLane = 0;
+// Compiled and supported by this CPU (a Highway target bit, or kPairSumOneLane).
+bool pair_sum_target_available(std::int64_t target);
+// The widest supported and compiled target: Highway's own run-time choice.
+std::int64_t best_pair_sum_target();
+// "AVX3", "NEON", ... (hwy::TargetName), "one lane".
+const char* pair_sum_target_name(std::int64_t target);
+// `kernel`: index in Kernels (kernel_registry.hpp). `target` must be available.
+void pair_sums(std::int64_t target, std::size_t kernel, int dim, const PairSumInput& in);
 
 }  // namespace pcdd::detail

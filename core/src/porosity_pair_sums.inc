@@ -1,8 +1,8 @@
-// Body of the porosity pair sum, included by porosity_pair_sums.cpp once per instruction set
-// inside a `#pragma GCC target` region, with `V` the vector operations of that set (lanes
-// V::L), and instantiated for each kernel K of kernel_registry.hpp: the support and w(0) are
-// K's, the polynomial is K::shape_lanes<V> (kernel_traits.hpp). Not a header: it has no
-// include guard on purpose.
+// Body of the porosity pair sum, included by porosity_pair_sums.cpp once per Highway target
+// (inside that target's namespace and attribute region), templated on `V`, the vector
+// operations of one descriptor (porosity_pair_sums.cpp: Lanes; L lanes), and instantiated for
+// each kernel K of kernel_registry.hpp: the support and w(0) are K's, the polynomial is
+// K::shape_lanes<V> (kernel_traits.hpp). Not a header: it has no include guard on purpose.
 //
 // The evaluated (active) points and the contributing-only (passive) ones — MPI ghosts, wall
 // images — are in two separate cell-ordered sets on one grid. Sums are wanted for active
@@ -27,8 +27,9 @@
 //     (pairs once); the partners' sums go into the buffer and are added back after the cell.
 // Each point then computes the squared distance to every candidate, and the kernel on every
 // lane, zeroed where the candidate is outside the support.
-template <class K, int D>
+template <class V, class K, int D>
 void pair_sums_impl(const PairSumInput& in) {
+  const std::size_t L = V::lane_count();  // a constant except on scalable targets (SVE)
   const CellList& cells = *in.cells;
   const double* X = in.x;
   const double* Y = in.y;
@@ -132,7 +133,7 @@ void pair_sums_impl(const PairSumInput& in) {
             total += e - b;
           }
         }
-        reserve(total + 2 * V::L);
+        reserve(total + 2 * L);
 
         std::size_t m = 0;  // candidates gathered
         // Appends the points [b, e) of one set that can reach the box; for evaluated points
@@ -147,7 +148,7 @@ void pair_sums_impl(const PairSumInput& in) {
         // e are dropped.
         auto gather = [&](const double* x, const double* y, const double* z, const double* w,
                           std::size_t b, std::size_t e, bool active) {
-          for (std::size_t j = b; j < e; j += V::L) {
+          for (std::size_t j = b; j < e; j += L) {
             const typename V::vec xv = V::load(x + j), yv = V::load(y + j);
             const typename V::vec gx = gap(xv, vbx0, vbx1), gy = gap(yv, vby0, vby1);
             typename V::vec d2 = V::fmadd(gy, gy, V::mul(gx, gx));
@@ -167,7 +168,7 @@ void pair_sums_impl(const PairSumInput& in) {
           }
         };
         auto pad = [&]() {  // to a whole vector, with points outside every support
-          while (m % V::L != 0) {
+          while (m % L != 0) {
             bx[m] = far;
             by[m] = far;
             if (D == 3) bz[m] = far;
@@ -197,7 +198,7 @@ void pair_sums_impl(const PairSumInput& in) {
 
         const std::size_t n_own = last - first;
         std::size_t p = 0;
-        if constexpr (V::L > 1) {
+        if constexpr (V::kMaxLanes > 1) {
           // Two points at a time: each candidate vector is loaded once for both, and the
           // partners' sums take both contributions in one load and store. The sums are the
           // same, in the same order, as one point after the other.
@@ -236,10 +237,10 @@ void pair_sums_impl(const PairSumInput& in) {
               partb = V::fmadd(kb, w, partb);
               V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
             };
-            std::size_t j = (p + 1) / V::L * V::L;
+            std::size_t j = (p + 1) / L * L;
             if (j < act_end) {
               active_step(j, V::lanes(j, p + 1, act_end), V::lanes(j, p + 2, act_end));
-              j += V::L;
+              j += L;
             }
             // Software-pipelined loop over [j, end): each step computes the next step's
             // distances and square roots before its own polynomial, so that the square root's
@@ -251,10 +252,10 @@ void pair_sums_impl(const PairSumInput& in) {
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
               typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
-              for (; j < end; j += V::L) {
+              for (; j < end; j += L) {
                 typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
-                if (j + V::L < end) {
-                  squared_distances(j + V::L, r2a_next, r2b_next);
+                if (j + L < end) {
+                  squared_distances(j + L, r2a_next, r2b_next);
                   qa_next = V::sqrt(r2a_next);
                   qb_next = V::sqrt(r2b_next);
                 }
@@ -299,7 +300,7 @@ void pair_sums_impl(const PairSumInput& in) {
             }
             return r2;
           };
-          std::size_t j = (p + 1) / V::L * V::L;
+          std::size_t j = (p + 1) / L * L;
           if (j < act_end) {  // the first step: lanes up to p masked
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside =
@@ -307,9 +308,9 @@ void pair_sums_impl(const PairSumInput& in) {
             const typename V::vec k = V::select(inside, kernel(r2));
             part = V::fmadd(k, V::load(bw + j), part);
             V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
-            j += V::L;
+            j += L;
           }
-          for (; j < act_end; j += V::L) {
+          for (; j < act_end; j += L) {
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside = V::less(r2, s2);
             if (V::none(inside)) continue;
@@ -317,7 +318,7 @@ void pair_sums_impl(const PairSumInput& in) {
             part = V::fmadd(k, V::load(bw + j), part);
             V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
           }
-          for (j = act_end; j < pas_end; j += V::L) {
+          for (j = act_end; j < pas_end; j += L) {
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside = V::less(r2, s2);
             if (V::none(inside)) continue;
@@ -332,9 +333,10 @@ void pair_sums_impl(const PairSumInput& in) {
 }
 
 // The kernel `kernel` of Kernels (kernel_registry.hpp) in `dim` dimensions.
-template <class... Ks>
+template <class V, class... Ks>
 void pair_sums_of(KernelTypeList<Ks...>, std::size_t kernel, int dim, const PairSumInput& in) {
   std::size_t k = 0;
-  ((k++ == kernel ? (dim == 2 ? pair_sums_impl<Ks, 2>(in) : pair_sums_impl<Ks, 3>(in)) : void()),
+  ((k++ == kernel ? (dim == 2 ? pair_sums_impl<V, Ks, 2>(in) : pair_sums_impl<V, Ks, 3>(in))
+                  : void()),
    ...);
 }
