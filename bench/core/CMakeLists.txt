@@ -4,3 +4,6 @@ foreach(src ${PCDD_CORE_BENCH})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pcdd::core benchmark::benchmark pcdd_warnings)
 endforeach()
+# Not a benchmark: writes / compares the porosity sums of two builds bit by bit (README.md).
+add_executable(porosity_sums_dump porosity_sums_dump.cpp)
+target_link_libraries(porosity_sums_dump PRIVATE pcdd::core pcdd_warnings)
