@@ -11,9 +11,10 @@ jobs=${PCDD_JOBS:-$(nproc)}
 # libgmock-dev is not used by the code, but libgtest-dev's CMake config (GMockTargets.cmake)
 # checks that libgmock.a exists: find_package(GTest) fails without it. python3-numpy: the
 # figure scripts of doc/figures (and matplotlib itself) use it; libcli11-dev: the command
-# lines of pcdd-riser-stats and uniform_gas_peer.
+# lines of pcdd-riser-stats and uniform_gas_peer; libhwy-dev: Google Highway, the portable
+# vector code of pcdd::core's kernel pair sums (core/src/porosity_pair_sums.cpp).
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config libhwy-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev libcli11-dev
   libopenmpi-dev openmpi-bin
   liggghts libliggghts-dev liggghts-doc

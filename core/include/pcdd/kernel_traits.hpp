@@ -14,14 +14,15 @@
 //   static double shape(double x);         w(x), x >= 0, zero for x >= support
 //   static double shape_derivative(double x);  dw/dx
 //   template <class V> static typename V::vec shape_lanes(const typename V::vec& x);
-//       w(x) on every lane of a vector of the pair sums' instruction set V (any x >= 0; the
-//       caller zeroes the lanes outside the support, so the value there only has to be finite)
+//       w(x) on every lane of a vector of the pair sums' lanes V (core/src/porosity_pair_sums.cpp:
+//       Highway's operations for one target and lane type; any x >= 0; the caller zeroes the
+//       lanes outside the support, so the value there only has to be finite)
 // A kernel is registered in kernel_registry.hpp; nothing else needs to name it.
 #include <cstddef>
 
-// The vectorised shape (shape_lanes) is defined in the kernel's header, outside the
-// instruction-set regions of core/src/porosity_pair_sums.cpp, so it must be inlined into the
-// region's own function to run on that region's vectors: PCDD_KERNEL_INLINE forces that.
+// The vectorised shape (shape_lanes) is defined in the kernel's header, outside the Highway
+// target regions of core/src/porosity_pair_sums.cpp, so it must be inlined into the region's
+// own function to run on that region's vectors: PCDD_KERNEL_INLINE forces that.
 #if defined(__GNUC__)
 #define PCDD_KERNEL_INLINE [[gnu::always_inline]] inline
 #else
