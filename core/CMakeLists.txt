@@ -44,3 +44,10 @@ endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/drag_law_list.inc
      CONTENT "${_pcdd_drag_list}" @ONLY)
 target_include_directories(pcdd_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# Highway's SVE targets are left out (Arm CPUs with SVE run the NEON code): GCC refuses SVE
+# vector types in a function compiled without SVE, and the kernels' shape_lanes<V> are defined
+# in their traits headers, outside Highway's per-target regions (kernel_traits.hpp). A global
+# variable: tests/core's test of every target must see the same list of targets.
+set(PCDD_HWY_TARGETS_DEFINITION "HWY_DISABLED_TARGETS=(HWY_SVE|HWY_SVE2|HWY_SVE_256|HWY_SVE2_128)"
+    CACHE INTERNAL "the Highway targets pcdd_core leaves out")
+target_compile_definitions(pcdd_core PRIVATE "${PCDD_HWY_TARGETS_DEFINITION}")

@@ -78,7 +78,7 @@ struct Lanes {
   static T sum(vec v) { return hn::GetLane(hn::SumOfLanes(D(), v)); }
 #else
   template <class DV>
-  static T sum_of(DV d, hn::Vec<DV> v) {
+  static T sum_of(DV, hn::Vec<DV> v) {
     if constexpr (hn::MaxLanes(DV()) == 1) {
       return hn::GetLane(v);
     } else {
@@ -155,7 +155,9 @@ bool pair_sum_target_available(std::int64_t target) {
 
 std::int64_t best_pair_sum_target() {
   const std::int64_t usable = hwy::SupportedTargets() & HWY_TARGETS;
-  return usable & -usable;  // lower bits are better targets
+  // Lower bits are better targets; the baseline always runs (as HWY_DYNAMIC_DISPATCH's
+  // fallback entry).
+  return usable == 0 ? HWY_STATIC_TARGET : usable & -usable;
 }
 
 const char* pair_sum_target_name(std::int64_t target) {

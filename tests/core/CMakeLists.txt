@@ -9,3 +9,4 @@ endforeach()
 # test_kernel_targets runs each Highway target in turn through Highway's own test mock.
 find_package(hwy REQUIRED CONFIG)
 target_link_libraries(core_test_kernel_targets PRIVATE hwy::hwy)
+target_compile_definitions(core_test_kernel_targets PRIVATE "${PCDD_HWY_TARGETS_DEFINITION}")

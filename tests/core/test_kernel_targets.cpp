@@ -1,7 +1,8 @@
 // The kernel porosity on every Highway target compiled into pcdd_core and supported by this
 // CPU (core/src/porosity_pair_sums.cpp), not only the widest one the automatic choice takes:
 // Highway's test mock (hwy::SetSupportedTargetsForTest) makes each the best in turn, e.g. on
-// an AVX-512 machine AVX3, AVX2, SSE4, SSSE3 and the scalar fallback. Each target's sums, for
+// an AVX-512 machine AVX3, AVX2, SSE4, SSSE3 and the scalar fallback (the list is the
+// library's: the same HWY_DISABLED_TARGETS, tests/core/CMakeLists.txt). Each target's sums, for
 // every kernel, in 2D and 3D, with contributing-only points (ghosts) and a wall, equal the
 // O(N²) sum (the independent reference) and the one-lane reference path to 1e-12.
 #include <gtest/gtest.h>
