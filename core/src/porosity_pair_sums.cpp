@@ -153,16 +153,9 @@ bool pair_sum_target_available(std::int64_t target) {
   return (hwy::SupportedTargets() & target) != 0 && compiled_for(target) != nullptr;
 }
 
-std::int64_t best_pair_sum_target() {
-  const std::int64_t usable = hwy::SupportedTargets() & HWY_TARGETS;
-  // Lower bits are better targets; the baseline always runs (as HWY_DYNAMIC_DISPATCH's
-  // fallback entry).
-  return usable == 0 ? HWY_STATIC_TARGET : usable & -usable;
-}
-
-const char* pair_sum_target_name(std::int64_t target) {
-  return target == kPairSumOneLane ? "one lane" : hwy::TargetName(target);
-}
+// Highway's run-time choice, as HWY_DYNAMIC_DISPATCH makes it: the CPU is asked once (and
+// again after hwy::SetSupportedTargetsForTest), not on every call.
+std::int64_t best_pair_sum_target() { return HWY_DYNAMIC_DISPATCH(PairSumsTarget)(); }
 
 void pair_sums(std::int64_t target, std::size_t kernel, int dim, const PairSumInput& in) {
   if (target == kPairSumOneLane) {

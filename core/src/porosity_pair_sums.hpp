@@ -56,10 +56,8 @@ constexpr std::size_t kPairSumPadding = 32;
 constexpr std::int64_t kPairSumOneLane = 0;
 // Compiled and supported by this CPU (a Highway target bit, or kPairSumOneLane).
 bool pair_sum_target_available(std::int64_t target);
-// The widest supported and compiled target: Highway's own run-time choice.
+// The widest supported and compiled target: Highway's own run-time choice (HWY_DYNAMIC_DISPATCH).
 std::int64_t best_pair_sum_target();
-// "AVX3", "NEON", ... (hwy::TargetName), "one lane".
-const char* pair_sum_target_name(std::int64_t target);
 // `kernel`: index in Kernels (kernel_registry.hpp). `target` must be available.
 void pair_sums(std::int64_t target, std::size_t kernel, int dim, const PairSumInput& in);
 
