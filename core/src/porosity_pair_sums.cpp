@@ -21,6 +21,17 @@
 #include "porosity_pair_sums.hpp"
 #include "pcdd/kernel_registry.hpp"
 
+// The .inc's lambdas are inlined into its function (so they get its target's instructions and
+// the kernel's shape_lanes, inlined into them, its target's Lanes operations: a call from the
+// kernel's header code, compiled for the baseline, could not inline them). Left to GCC's
+// heuristics, the large function kept the kernel polynomial as a call: about 3 times slower
+// (bench/core/README.md, "Session 11: Highway").
+#if defined(__GNUC__)
+#define PCDD_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define PCDD_INLINE_LAMBDA
+#endif
+
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "porosity_pair_sums.cpp"  // this file, from core/src on the path
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -32,6 +43,28 @@ namespace HWY_NAMESPACE {
 namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
+
+// For each mask of L lanes (bit i = lane i), the order that moves the set lanes to the front:
+// the source lane of output lane i in nibble i (unused outputs read lane 0). L <= 8.
+template <std::size_t L>
+struct CompressOrder {
+  static_assert(L <= 8, "nibble-packed orders hold at most 8 lanes");
+  struct Table {
+    std::uint32_t nibbles[1u << L];
+  };
+  static constexpr Table make() {
+    Table t{};
+    for (std::uint32_t k = 0; k < (1u << L); ++k) {
+      std::uint32_t packed = 0, out = 0;
+      for (std::uint32_t lane = 0; lane < L; ++lane)
+        if (k & (1u << lane)) packed |= lane << (4 * out++);
+      t.nibbles[k] = packed;
+    }
+    return t;
+  }
+  static constexpr Table kTable = make();
+  static constexpr const std::uint32_t* kNibbles = kTable.nibbles;
+};
 
 // The vector operations the pair sum (porosity_pair_sums.inc) and the kernels' shape_lanes<V>
 // (kernel_traits.hpp) are written in, on Highway's operations for the descriptor Tag (lane
@@ -88,16 +121,39 @@ struct Lanes {
   }
   static T sum(vec v) { return sum_of(D(), v); }
 #endif
-  // Packing: the lanes where m is set, in order, to dst (which has room for a whole vector).
-  static unsigned count(mask m) { return static_cast<unsigned>(hn::CountTrue(D(), m)); }
-  static void compress_store(T* dst, mask m, vec v) { hn::StoreU(hn::Compress(v, m), D(), dst); }
-  // Their indices j, j + 1, ...: compressed as 64-bit lanes (the mask's width), stored as
-  // 32-bit ones.
-  static void compress_index(std::uint32_t* dst, mask m, std::uint32_t j) {
-    const hn::RebindToUnsigned<D> du;
+  // Packing: the lanes where m is set, in order, to the front (dst has room for a whole
+  // vector). Highway 1.0.3's Compress of 64-bit lanes (AVX2, AVX-512) permutes by a table
+  // that is a local constexpr array, which GCC 12 copies onto the stack on every call (rep
+  // movs of 2 KiB on AVX-512): the pair sum ran 2.5–3.7 times slower than the code before
+  // (bench/core/README.md, "Session 11: Highway"). The same permutation from a static table
+  // (CompressOrder), computed once per mask and applied to the four coordinates, the weight
+  // and the index: TableLookupLanes, Highway's portable permute.
+  using DU = hn::RebindToUnsigned<D>;
+  using Order = decltype(hn::IndicesFromVec(DU(), hn::Zero(DU())));
+  struct Packing {
+    Order order;
+    unsigned count;
+  };
+  HWY_INLINE static Packing packing(mask m) {
+    const DU du;
+    std::uint8_t bits[8] = {};
+    hn::StoreMaskBits(D(), m, bits);
+    const auto packed = hn::Set(du, CompressOrder<kMaxLanes>::kNibbles[bits[0]]);
+    const auto shifts = hn::ShiftLeft<2>(hn::Iota(du, 0));  // lane i's index: nibble i
+    return {hn::IndicesFromVec(du, hn::And(packed >> shifts, hn::Set(du, 0xF))),
+            static_cast<unsigned>(hn::CountTrue(D(), m))};
+  }
+  static unsigned count(const Packing& p) { return p.count; }
+  HWY_INLINE static void compress_store(T* dst, const Packing& p, vec v) {
+    const DU du;
+    hn::StoreU(hn::BitCast(D(), hn::TableLookupLanes(hn::BitCast(du, v), p.order)), D(), dst);
+  }
+  // Their indices j, j + 1, ..., stored as 32-bit values.
+  HWY_INLINE static void compress_index(std::uint32_t* dst, const Packing& p, std::uint32_t j) {
+    const DU du;
     const hn::Rebind<std::uint32_t, D> d32;
-    const auto index = hn::Iota(du, static_cast<hn::TFromD<decltype(du)>>(j));
-    hn::StoreU(hn::TruncateTo(d32, hn::Compress(index, hn::RebindMask(du, m))), d32, dst);
+    const auto index = hn::Iota(du, static_cast<hn::TFromD<DU>>(j));
+    hn::StoreU(hn::TruncateTo(d32, hn::TableLookupLanes(index, p.order)), d32, dst);
   }
 };
 

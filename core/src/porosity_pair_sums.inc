@@ -64,8 +64,8 @@ void pair_sums_impl(const PairSumInput& in) {
   const double far = in.far;
 
   // w(x) without σ, any x >= 0 (masked by the caller).
-  auto poly = [&](typename V::vec x) { return K::template shape_lanes<V>(x); };
-  auto kernel = [&](typename V::vec r2) { return poly(V::sqrt(r2)); };
+  auto poly = [&](typename V::vec x) PCDD_INLINE_LAMBDA { return K::template shape_lanes<V>(x); };
+  auto kernel = [&](typename V::vec r2) PCDD_INLINE_LAMBDA { return poly(V::sqrt(r2)); };
 
   std::vector<double>& buf = *in.scratch;
   std::vector<std::uint32_t>& index_store = *in.scratch_index;
@@ -141,13 +141,14 @@ void pair_sums_impl(const PairSumInput& in) {
         const typename V::vec vbx0 = V::set1(bx0), vbx1 = V::set1(bx1);
         const typename V::vec vby0 = V::set1(by0), vby1 = V::set1(by1);
         const typename V::vec vbz0 = V::set1(bz0), vbz1 = V::set1(bz1);
-        auto gap = [&](typename V::vec v, typename V::vec b0, typename V::vec b1) {
+        auto gap = [&](typename V::vec v, typename V::vec b0, typename V::vec b1)
+                       PCDD_INLINE_LAMBDA {
           return V::max(V::max(V::sub(b0, v), V::sub(v, b1)), zero);
         };
         // Whole vectors are read from b on (the sets are padded) and packed; lanes at or past
         // e are dropped.
         auto gather = [&](const double* x, const double* y, const double* z, const double* w,
-                          std::size_t b, std::size_t e, bool active) {
+                          std::size_t b, std::size_t e, bool active) PCDD_INLINE_LAMBDA {
           for (std::size_t j = b; j < e; j += L) {
             const typename V::vec xv = V::load(x + j), yv = V::load(y + j);
             const typename V::vec gx = gap(xv, vbx0, vbx1), gy = gap(yv, vby0, vby1);
@@ -158,7 +159,7 @@ void pair_sums_impl(const PairSumInput& in) {
               const typename V::vec gz = gap(zv, vbz0, vbz1);
               d2 = V::fmadd(gz, gz, d2);
             }
-            const typename V::mask keep = V::mask_and(V::less(d2, vkeep2), V::lanes(j, j, e));
+            const auto keep = V::packing(V::mask_and(V::less(d2, vkeep2), V::lanes(j, j, e)));
             V::compress_store(bx + m, keep, xv);
             V::compress_store(by + m, keep, yv);
             if (D == 3) V::compress_store(bz + m, keep, zv);
@@ -167,7 +168,8 @@ void pair_sums_impl(const PairSumInput& in) {
             m += V::count(keep);
           }
         };
-        auto pad = [&]() {  // to a whole vector, with points outside every support
+        // To a whole vector, with points outside every support.
+        auto pad = [&]() PCDD_INLINE_LAMBDA {
           while (m % L != 0) {
             bx[m] = far;
             by[m] = far;
@@ -211,7 +213,7 @@ void pair_sums_impl(const PairSumInput& in) {
             const typename V::vec vwa = V::set1(wa), vwb = V::set1(wb);
             typename V::vec parta = zero, partb = zero;
             auto squared_distances = [&](std::size_t j, typename V::vec& r2a,
-                                         typename V::vec& r2b) {
+                                         typename V::vec& r2b) PCDD_INLINE_LAMBDA {
               const typename V::vec X = V::load(bx + j), Y = V::load(by + j);
               const typename V::vec dxa = V::sub(xa, X), dya = V::sub(ya, Y);
               const typename V::vec dxb = V::sub(xb, X), dyb = V::sub(yb, Y);
@@ -225,7 +227,8 @@ void pair_sums_impl(const PairSumInput& in) {
               }
             };
             // `ma`, `mb`: the lanes each point may take (on the first step, those after it).
-            auto active_step = [&](std::size_t j, typename V::mask ma, typename V::mask mb) {
+            auto active_step = [&](std::size_t j, typename V::mask ma,
+                                   typename V::mask mb) PCDD_INLINE_LAMBDA {
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
               const typename V::mask ina = V::mask_and(V::less(r2a, s2), ma);
@@ -247,7 +250,7 @@ void pair_sums_impl(const PairSumInput& in) {
             // latency (the longest link of the kernel) runs under independent work instead of
             // holding the polynomial's operations in the scheduler (measured,
             // bench/core/README.md). `step` gets both points' r² and q of one step.
-            auto pipelined = [&](std::size_t j, std::size_t end, auto&& step) {
+            auto pipelined = [&](std::size_t j, std::size_t end, auto&& step) PCDD_INLINE_LAMBDA {
               if (j >= end) return;
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
@@ -267,7 +270,8 @@ void pair_sums_impl(const PairSumInput& in) {
               }
             };
             using vec = typename V::vec;
-            pipelined(j, act_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+            pipelined(j, act_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb)
+                                      PCDD_INLINE_LAMBDA {
               const vec ka = V::select(V::less(r2a, s2), poly(qa));
               const vec kb = V::select(V::less(r2b, s2), poly(qb));
               const vec w = V::load(bw + j);
@@ -275,7 +279,8 @@ void pair_sums_impl(const PairSumInput& in) {
               partb = V::fmadd(kb, w, partb);
               V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
             });
-            pipelined(act_end, pas_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+            pipelined(act_end, pas_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb)
+                                            PCDD_INLINE_LAMBDA {
               const vec w = V::load(bw + j);
               parta = V::fmadd(V::select(V::less(r2a, s2), poly(qa)), w, parta);
               partb = V::fmadd(V::select(V::less(r2b, s2), poly(qb)), w, partb);
@@ -289,7 +294,7 @@ void pair_sums_impl(const PairSumInput& in) {
           const typename V::vec vx = V::set1(bx[p]), vy = V::set1(by[p]), vwi = V::set1(wi);
           const typename V::vec vz = V::set1(D == 3 ? bz[p] : 0.0);
           typename V::vec part = zero;
-          auto squared_distance = [&](std::size_t j) {
+          auto squared_distance = [&](std::size_t j) PCDD_INLINE_LAMBDA {
             const typename V::vec dx = V::sub(vx, V::load(bx + j));
             const typename V::vec dy = V::sub(vy, V::load(by + j));
             typename V::vec r2 = V::mul(dx, dx);
