@@ -152,7 +152,8 @@ struct Lanes {
   HWY_INLINE static void compress_index(std::uint32_t* dst, const Packing& p, std::uint32_t j) {
     const DU du;
     const hn::Rebind<std::uint32_t, D> d32;
-    const auto index = hn::Iota(du, static_cast<hn::TFromD<DU>>(j));
+    // j + Iota(0), not Iota(j): Highway 1.0.3 fills Iota(j) lane by lane through memory.
+    const auto index = hn::Add(hn::Iota(du, 0), hn::Set(du, static_cast<hn::TFromD<DU>>(j)));
     hn::StoreU(hn::TruncateTo(d32, hn::TableLookupLanes(index, p.order)), d32, dst);
   }
 };
