@@ -21,11 +21,8 @@
 #include "porosity_pair_sums.hpp"
 #include "pcdd/kernel_registry.hpp"
 
-// The .inc's lambdas are inlined into its function (so they get its target's instructions and
-// the kernel's shape_lanes, inlined into them, its target's Lanes operations: a call from the
-// kernel's header code, compiled for the baseline, could not inline them). Left to GCC's
-// heuristics, the large function kept the kernel polynomial as a call: about 3 times slower
-// (bench/core/README.md, "Session 11: Highway").
+// The .inc's lambdas are always inlined into its function: left to GCC's size heuristics, the
+// large function kept one (the kernel polynomial) as an out-of-line call in a first version.
 #if defined(__GNUC__)
 #define PCDD_INLINE_LAMBDA __attribute__((always_inline))
 #else
@@ -89,8 +86,10 @@ struct Lanes {
   static vec max(vec a, vec b) { return hn::Max(a, b); }
   static vec sqrt(vec a) { return hn::Sqrt(a); }
   static mask less(vec a, vec b) { return hn::Lt(a, b); }
-  // Lanes of the step at j that hold points of the run [b, e).
-  static mask lanes(std::size_t j, std::size_t b, std::size_t e) {
+  // Lanes of the step at j that hold points of the run [b, e). Always inlined (GCC kept it
+  // out of line); the operations the kernels' shape_lanes call must not be: they are called
+  // from header code compiled for the baseline, inlined into this target's code only later.
+  HWY_INLINE static mask lanes(std::size_t j, std::size_t b, std::size_t e) {
     const std::size_t n = lane_count();
     const std::size_t lo = b > j ? std::min(b - j, n) : 0;
     const std::size_t hi = e > j ? std::min(e - j, n) : 0;
