@@ -1,6 +1,7 @@
 // The porosity pair sum (porosity_pair_sums.inc) on Google Highway: foreach_target.h compiles
 // this file once per target of HWY_TARGETS (on x86: SSSE3, SSE4, AVX2, AVX-512 = "AVX3" and
-// the scalar fallback; on Arm: NEON, SVE, SVE2; elsewhere what the compiler's flags allow),
+// the scalar fallback; on Arm: NEON, SVE being left out in core/CMakeLists.txt; elsewhere what
+// the compiler's flags allow),
 // each pass inside Highway's own target-attribute region, so no global -march flag is needed.
 // HWY_EXPORT's table and HWY_DYNAMIC_DISPATCH pick the best one the CPU has at run time; the
 // others stay callable by target for tests and benchmarks (pair_sums). Every path gives the
@@ -73,7 +74,9 @@ struct Lanes {
   using T = hn::TFromD<D>;
   using vec = hn::Vec<D>;
   using mask = hn::Mask<D>;
-  // At most this many lanes (a compile-time bound; SVE's count is known at run time only).
+  // Fixed-width targets only: the packing's orders are tables per lane count (SVE's is known
+  // at run time only; its targets are left out, core/CMakeLists.txt).
+  static_assert(!HWY_HAVE_SCALABLE, "scalable vectors (SVE, RVV) are not supported");
   static constexpr std::size_t kMaxLanes = hn::MaxLanes(D());
   static std::size_t lane_count() { return hn::Lanes(D()); }
   static vec set1(double v) { return hn::Set(D(), static_cast<T>(v)); }
@@ -83,7 +86,13 @@ struct Lanes {
   static vec sub(vec a, vec b) { return hn::Sub(a, b); }
   static vec mul(vec a, vec b) { return hn::Mul(a, b); }
   static vec fmadd(vec a, vec b, vec c) { return hn::MulAdd(a, b, c); }  // a·b + c
+#if HWY_TARGET == HWY_SCALAR
+  // Highway's scalar Max tests both operands for NaN first (two more branches in the kernel's
+  // polynomial); the vector targets' Max is one instruction.
+  static vec max(vec a, vec b) { return hn::IfThenElse(hn::Gt(a, b), a, b); }
+#else
   static vec max(vec a, vec b) { return hn::Max(a, b); }
+#endif
   static vec sqrt(vec a) { return hn::Sqrt(a); }
   static mask less(vec a, vec b) { return hn::Lt(a, b); }
   // Lanes of the step at j that hold points of the run [b, e). Always inlined (GCC kept it
@@ -103,10 +112,9 @@ struct Lanes {
   }
   static vec select(mask m, vec v) { return hn::IfThenElseZero(m, v); }
   // The sum over lanes by halves (lower + upper, recursively): a fixed order, the same on
-  // every target of the same width (Highway's SumOfLanes pairs neighbouring lanes on AVX2).
-  // Scalable vectors (SVE) use SumOfLanes: their width is not known at compile time; so does
-  // HWY_SCALAR (one lane, no halves).
-#if HWY_HAVE_SCALABLE || HWY_TARGET == HWY_SCALAR
+  // every target of the same width and the one of the code before Highway (Highway's
+  // SumOfLanes pairs neighbouring lanes on AVX2). HWY_SCALAR has one lane and no halves.
+#if HWY_TARGET == HWY_SCALAR
   static T sum(vec v) { return hn::GetLane(hn::SumOfLanes(D(), v)); }
 #else
   template <class DV>
@@ -121,13 +129,38 @@ struct Lanes {
   static T sum(vec v) { return sum_of(D(), v); }
 #endif
   // Packing: the lanes where m is set, in order, to the front (dst has room for a whole
-  // vector). Highway 1.0.3's Compress of 64-bit lanes (AVX2, AVX-512) permutes by a table
-  // that is a local constexpr array, which GCC 12 copies onto the stack on every call (rep
-  // movs of 2 KiB on AVX-512): the pair sum ran 2.5–3.7 times slower than the code before
-  // (bench/core/README.md, "Session 11: Highway"). The same permutation from a static table
-  // (CompressOrder), computed once per mask and applied to the four coordinates, the weight
-  // and the index: TableLookupLanes, Highway's portable permute.
+  // vector). Not Highway's Compress: in Highway 1.0.3 its 64-bit version (AVX2, AVX-512)
+  // permutes by a table held in a local constexpr array, which GCC 12 copies onto the stack
+  // on every call (bench/core/README.md, "Session 11: Highway"). The same permutation from a
+  // static table (CompressOrder), computed once per mask for the four coordinates, the weight
+  // and the index, applied with TableLookupLanes, Highway's portable permute.
   using DU = hn::RebindToUnsigned<D>;
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  // AVX-512 compresses 32-bit lanes natively (Highway's Compress of u32): each double as
+  // its two halves, under the mask with every bit doubled; the indices as 32-bit lanes.
+  using D32 = hn::Repartition<std::uint32_t, D>;
+  using DI = hn::Rebind<std::uint32_t, D>;
+  struct Packing {
+    hn::Mask<D32> halves;
+    hn::Mask<DI> index;
+    unsigned count;
+  };
+  HWY_INLINE static Packing packing(mask m) {
+    const DU du;
+    const auto ones = hn::BitCast(du, hn::VecFromMask(D(), m));
+    return {hn::MaskFromVec(hn::BitCast(D32(), ones)),
+            hn::MaskFromVec(hn::TruncateTo(DI(), ones)),
+            static_cast<unsigned>(hn::CountTrue(D(), m))};
+  }
+  static unsigned count(const Packing& p) { return p.count; }
+  HWY_INLINE static void compress_store(T* dst, const Packing& p, vec v) {
+    hn::StoreU(hn::BitCast(D(), hn::Compress(hn::BitCast(D32(), v), p.halves)), D(), dst);
+  }
+  HWY_INLINE static void compress_index(std::uint32_t* dst, const Packing& p, std::uint32_t j) {
+    const DI di;
+    hn::StoreU(hn::Compress(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), p.index), di, dst);
+  }
+#else
   using Order = decltype(hn::IndicesFromVec(DU(), hn::Zero(DU())));
   struct Packing {
     Order order;
@@ -155,6 +188,7 @@ struct Lanes {
     const auto index = hn::Add(hn::Iota(du, 0), hn::Set(du, static_cast<hn::TFromD<DU>>(j)));
     hn::StoreU(hn::TruncateTo(d32, hn::TableLookupLanes(index, p.order)), d32, dst);
   }
+#endif
 };
 
 #include "porosity_pair_sums.inc"

@@ -2,8 +2,8 @@
 // Internal to pcdd::core: the inner kernel sum of the porosity estimator (doc/design.md §1.1),
 // written once with Google Highway's portable vector operations and compiled for every
 // instruction set Highway targets on this CPU family (porosity_pair_sums.cpp): x86 SSSE3 /
-// SSE4 / AVX2 / AVX-512, Arm NEON / SVE, or its scalar fallback elsewhere; one of them is
-// picked at run time, so the library needs no -march flag.
+// SSE4 / AVX2 / AVX-512, Arm NEON, or its scalar fallback elsewhere; one of them is picked at
+// run time, so the library needs no -march flag.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -47,8 +47,8 @@ struct PairSumInput {
   std::vector<std::uint32_t>* scratch_index = nullptr;
 };
 
-// Whole vectors are read past a run's end: the widest vector of any Highway target (SVE, RVV:
-// 2048 bits = 32 doubles).
+// Whole vectors are read past a run's end: room for the widest vector of any Highway target
+// (SVE, RVV: up to 2048 bits = 32 doubles; not compiled today, 8 doubles on AVX-512).
 constexpr std::size_t kPairSumPadding = 32;
 
 // The code paths, as Highway target bits (hwy/targets.h), plus kPairSumOneLane: the same
