@@ -42,26 +42,29 @@ namespace {
 
 namespace hn = hwy::HWY_NAMESPACE;
 
-// For each mask of L lanes (bit i = lane i), the order that moves the set lanes to the front:
-// the source lane of output lane i in nibble i (unused outputs read lane 0). L <= 8.
+// For each mask of L 64-bit lanes (bit i = lane i), the permutation of their 32-bit halves
+// that moves the set lanes to the front: output halves 2i, 2i + 1 read the source halves
+// 2s, 2s + 1 of the i-th set lane s (unused outputs read lane 0). A 32-bit permute by a table
+// entry needs no conversion of 64-bit indices (one load, then one permute per vector on AVX2).
 template <std::size_t L>
-struct CompressOrder {
-  static_assert(L <= 8, "nibble-packed orders hold at most 8 lanes");
+struct CompressHalves {
   struct Table {
-    std::uint32_t nibbles[1u << L];
+    std::uint32_t index[1u << L][2 * L];
   };
   static constexpr Table make() {
     Table t{};
     for (std::uint32_t k = 0; k < (1u << L); ++k) {
-      std::uint32_t packed = 0, out = 0;
+      std::uint32_t out = 0;
       for (std::uint32_t lane = 0; lane < L; ++lane)
-        if (k & (1u << lane)) packed |= lane << (4 * out++);
-      t.nibbles[k] = packed;
+        if (k & (1u << lane)) {
+          t.index[k][out++] = 2 * lane;
+          t.index[k][out++] = 2 * lane + 1;
+        }
+      while (out < 2 * L) t.index[k][out++] = 0;
     }
     return t;
   }
-  static constexpr Table kTable = make();
-  static constexpr const std::uint32_t* kNibbles = kTable.nibbles;
+  alignas(64) static constexpr Table kTable = make();
 };
 
 // The vector operations the pair sum (porosity_pair_sums.inc) and the kernels' shape_lanes<V>
@@ -129,17 +132,15 @@ struct Lanes {
   static T sum(vec v) { return sum_of(D(), v); }
 #endif
   // Packing: the lanes where m is set, in order, to the front (dst has room for a whole
-  // vector). Not Highway's Compress: in Highway 1.0.3 its 64-bit version (AVX2, AVX-512)
-  // permutes by a table held in a local constexpr array, which GCC 12 copies onto the stack
-  // on every call (bench/core/README.md, "Session 11: Highway"). The same permutation from a
-  // static table (CompressOrder), computed once per mask for the four coordinates, the weight
-  // and the index, applied with TableLookupLanes, Highway's portable permute.
+  // vector). Not Highway's 64-bit Compress: in Highway 1.0.3 it permutes (AVX2, AVX-512) by a
+  // table held in a local constexpr array, which GCC 12 copies onto the stack on every call
+  // (bench/core/README.md, "Session 11: Highway").
   using DU = hn::RebindToUnsigned<D>;
+  using D32 = hn::Repartition<std::uint32_t, D>;  // a double as its two 32-bit halves
+  using DI = hn::Rebind<std::uint32_t, D>;        // one 32-bit index per double
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
   // AVX-512 compresses 32-bit lanes natively (Highway's Compress of u32): each double as
   // its two halves, under the mask with every bit doubled; the indices as 32-bit lanes.
-  using D32 = hn::Repartition<std::uint32_t, D>;
-  using DI = hn::Rebind<std::uint32_t, D>;
   struct Packing {
     hn::Mask<D32> halves;
     hn::Mask<DI> index;
@@ -160,33 +161,42 @@ struct Lanes {
     const DI di;
     hn::StoreU(hn::Compress(hn::Add(hn::Iota(di, 0), hn::Set(di, j)), p.index), di, dst);
   }
+#elif HWY_TARGET == HWY_SCALAR
+  // One lane (no halves to permute): written whether kept or not; the count decides.
+  struct Packing {
+    unsigned count;
+  };
+  static Packing packing(mask m) { return {static_cast<unsigned>(hn::CountTrue(D(), m))}; }
+  static unsigned count(const Packing& p) { return p.count; }
+  static void compress_store(T* dst, const Packing&, vec v) { hn::StoreU(v, D(), dst); }
+  static void compress_index(std::uint32_t* dst, const Packing&, std::uint32_t j) { *dst = j; }
 #else
-  using Order = decltype(hn::IndicesFromVec(DU(), hn::Zero(DU())));
+  // Elsewhere the same permutation of the halves from a static table (CompressHalves), loaded
+  // once per mask for the four coordinates, the weight and the index, and applied with
+  // TableLookupLanes, Highway's portable permute.
+  using Order = decltype(hn::IndicesFromVec(D32(), hn::Zero(D32())));
   struct Packing {
     Order order;
     unsigned count;
   };
   HWY_INLINE static Packing packing(mask m) {
-    const DU du;
     std::uint8_t bits[8] = {};
     hn::StoreMaskBits(D(), m, bits);
-    const auto packed = hn::Set(du, CompressOrder<kMaxLanes>::kNibbles[bits[0]]);
-    const auto shifts = hn::ShiftLeft<2>(hn::Iota(du, 0));  // lane i's index: nibble i
-    return {hn::IndicesFromVec(du, hn::And(packed >> shifts, hn::Set(du, 0xF))),
+    const std::uint32_t* index = CompressHalves<kMaxLanes>::kTable.index[bits[0]];
+    return {hn::IndicesFromVec(D32(), hn::LoadU(D32(), index)),
             static_cast<unsigned>(hn::CountTrue(D(), m))};
   }
   static unsigned count(const Packing& p) { return p.count; }
   HWY_INLINE static void compress_store(T* dst, const Packing& p, vec v) {
-    const DU du;
-    hn::StoreU(hn::BitCast(D(), hn::TableLookupLanes(hn::BitCast(du, v), p.order)), D(), dst);
+    const auto packed = hn::TableLookupLanes(hn::BitCast(D32(), v), p.order);
+    hn::StoreU(hn::BitCast(D(), packed), D(), dst);
   }
   // Their indices j, j + 1, ..., stored as 32-bit values.
   HWY_INLINE static void compress_index(std::uint32_t* dst, const Packing& p, std::uint32_t j) {
-    const DU du;
-    const hn::Rebind<std::uint32_t, D> d32;
     // j + Iota(0), not Iota(j): Highway 1.0.3 fills Iota(j) lane by lane through memory.
-    const auto index = hn::Add(hn::Iota(du, 0), hn::Set(du, static_cast<hn::TFromD<DU>>(j)));
-    hn::StoreU(hn::TruncateTo(d32, hn::TableLookupLanes(index, p.order)), d32, dst);
+    const auto index = hn::Add(hn::Iota(DU(), 0), hn::Set(DU(), static_cast<hn::TFromD<DU>>(j)));
+    const auto packed = hn::TableLookupLanes(hn::BitCast(D32(), index), p.order);
+    hn::StoreU(hn::TruncateTo(DI(), hn::BitCast(DU(), packed)), DI(), dst);
   }
 #endif
 };
