@@ -1,8 +1,8 @@
-// Body of the porosity pair sum, included by porosity_pair_sums.cpp once per instruction set
-// inside a `#pragma GCC target` region, with `V` the vector operations of that set (lanes
-// V::L), and instantiated for each kernel K of kernel_registry.hpp: the support and w(0) are
-// K's, the polynomial is K::shape_lanes<V> (kernel_traits.hpp). Not a header: it has no
-// include guard on purpose.
+// Body of the porosity pair sum, included by porosity_pair_sums.cpp once per Highway target
+// (inside that target's namespace and attribute region), templated on `V`, the vector
+// operations of one descriptor (porosity_pair_sums.cpp: Lanes; L lanes), and instantiated for
+// each kernel K of kernel_registry.hpp: the support and w(0) are K's, the polynomial is
+// K::shape_lanes<V> (kernel_traits.hpp). Not a header: it has no include guard on purpose.
 //
 // The evaluated (active) points and the contributing-only (passive) ones — MPI ghosts, wall
 // images — are in two separate cell-ordered sets on one grid. Sums are wanted for active
@@ -27,8 +27,9 @@
 //     (pairs once); the partners' sums go into the buffer and are added back after the cell.
 // Each point then computes the squared distance to every candidate, and the kernel on every
 // lane, zeroed where the candidate is outside the support.
-template <class K, int D>
+template <class V, class K, int D>
 void pair_sums_impl(const PairSumInput& in) {
+  const std::size_t L = V::lane_count();  // a constant except on scalable targets (SVE)
   const CellList& cells = *in.cells;
   const double* X = in.x;
   const double* Y = in.y;
@@ -63,8 +64,8 @@ void pair_sums_impl(const PairSumInput& in) {
   const double far = in.far;
 
   // w(x) without σ, any x >= 0 (masked by the caller).
-  auto poly = [&](typename V::vec x) { return K::template shape_lanes<V>(x); };
-  auto kernel = [&](typename V::vec r2) { return poly(V::sqrt(r2)); };
+  auto poly = [&](typename V::vec x) PCDD_INLINE_LAMBDA { return K::template shape_lanes<V>(x); };
+  auto kernel = [&](typename V::vec r2) PCDD_INLINE_LAMBDA { return poly(V::sqrt(r2)); };
 
   std::vector<double>& buf = *in.scratch;
   std::vector<std::uint32_t>& index_store = *in.scratch_index;
@@ -132,7 +133,7 @@ void pair_sums_impl(const PairSumInput& in) {
             total += e - b;
           }
         }
-        reserve(total + 2 * V::L);
+        reserve(total + 2 * L);
 
         std::size_t m = 0;  // candidates gathered
         // Appends the points [b, e) of one set that can reach the box; for evaluated points
@@ -140,14 +141,15 @@ void pair_sums_impl(const PairSumInput& in) {
         const typename V::vec vbx0 = V::set1(bx0), vbx1 = V::set1(bx1);
         const typename V::vec vby0 = V::set1(by0), vby1 = V::set1(by1);
         const typename V::vec vbz0 = V::set1(bz0), vbz1 = V::set1(bz1);
-        auto gap = [&](typename V::vec v, typename V::vec b0, typename V::vec b1) {
+        auto gap = [&](typename V::vec v, typename V::vec b0, typename V::vec b1)
+                       PCDD_INLINE_LAMBDA {
           return V::max(V::max(V::sub(b0, v), V::sub(v, b1)), zero);
         };
         // Whole vectors are read from b on (the sets are padded) and packed; lanes at or past
         // e are dropped.
         auto gather = [&](const double* x, const double* y, const double* z, const double* w,
-                          std::size_t b, std::size_t e, bool active) {
-          for (std::size_t j = b; j < e; j += V::L) {
+                          std::size_t b, std::size_t e, bool active) PCDD_INLINE_LAMBDA {
+          for (std::size_t j = b; j < e; j += L) {
             const typename V::vec xv = V::load(x + j), yv = V::load(y + j);
             const typename V::vec gx = gap(xv, vbx0, vbx1), gy = gap(yv, vby0, vby1);
             typename V::vec d2 = V::fmadd(gy, gy, V::mul(gx, gx));
@@ -157,7 +159,7 @@ void pair_sums_impl(const PairSumInput& in) {
               const typename V::vec gz = gap(zv, vbz0, vbz1);
               d2 = V::fmadd(gz, gz, d2);
             }
-            const typename V::mask keep = V::mask_and(V::less(d2, vkeep2), V::lanes(j, j, e));
+            const auto keep = V::packing(V::mask_and(V::less(d2, vkeep2), V::lanes(j, j, e)));
             V::compress_store(bx + m, keep, xv);
             V::compress_store(by + m, keep, yv);
             if (D == 3) V::compress_store(bz + m, keep, zv);
@@ -166,8 +168,9 @@ void pair_sums_impl(const PairSumInput& in) {
             m += V::count(keep);
           }
         };
-        auto pad = [&]() {  // to a whole vector, with points outside every support
-          while (m % V::L != 0) {
+        // To a whole vector, with points outside every support.
+        auto pad = [&]() PCDD_INLINE_LAMBDA {
+          while (m % L != 0) {
             bx[m] = far;
             by[m] = far;
             if (D == 3) bz[m] = far;
@@ -197,7 +200,7 @@ void pair_sums_impl(const PairSumInput& in) {
 
         const std::size_t n_own = last - first;
         std::size_t p = 0;
-        if constexpr (V::L > 1) {
+        if constexpr (V::kMaxLanes > 1) {
           // Two points at a time: each candidate vector is loaded once for both, and the
           // partners' sums take both contributions in one load and store. The sums are the
           // same, in the same order, as one point after the other.
@@ -210,7 +213,7 @@ void pair_sums_impl(const PairSumInput& in) {
             const typename V::vec vwa = V::set1(wa), vwb = V::set1(wb);
             typename V::vec parta = zero, partb = zero;
             auto squared_distances = [&](std::size_t j, typename V::vec& r2a,
-                                         typename V::vec& r2b) {
+                                         typename V::vec& r2b) PCDD_INLINE_LAMBDA {
               const typename V::vec X = V::load(bx + j), Y = V::load(by + j);
               const typename V::vec dxa = V::sub(xa, X), dya = V::sub(ya, Y);
               const typename V::vec dxb = V::sub(xb, X), dyb = V::sub(yb, Y);
@@ -224,7 +227,8 @@ void pair_sums_impl(const PairSumInput& in) {
               }
             };
             // `ma`, `mb`: the lanes each point may take (on the first step, those after it).
-            auto active_step = [&](std::size_t j, typename V::mask ma, typename V::mask mb) {
+            auto active_step = [&](std::size_t j, typename V::mask ma,
+                                   typename V::mask mb) PCDD_INLINE_LAMBDA {
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
               const typename V::mask ina = V::mask_and(V::less(r2a, s2), ma);
@@ -236,25 +240,25 @@ void pair_sums_impl(const PairSumInput& in) {
               partb = V::fmadd(kb, w, partb);
               V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
             };
-            std::size_t j = (p + 1) / V::L * V::L;
+            std::size_t j = (p + 1) / L * L;
             if (j < act_end) {
               active_step(j, V::lanes(j, p + 1, act_end), V::lanes(j, p + 2, act_end));
-              j += V::L;
+              j += L;
             }
             // Software-pipelined loop over [j, end): each step computes the next step's
             // distances and square roots before its own polynomial, so that the square root's
             // latency (the longest link of the kernel) runs under independent work instead of
             // holding the polynomial's operations in the scheduler (measured,
             // bench/core/README.md). `step` gets both points' r² and q of one step.
-            auto pipelined = [&](std::size_t j, std::size_t end, auto&& step) {
+            auto pipelined = [&](std::size_t j, std::size_t end, auto&& step) PCDD_INLINE_LAMBDA {
               if (j >= end) return;
               typename V::vec r2a, r2b;
               squared_distances(j, r2a, r2b);
               typename V::vec qa = V::sqrt(r2a), qb = V::sqrt(r2b);
-              for (; j < end; j += V::L) {
+              for (; j < end; j += L) {
                 typename V::vec r2a_next = r2a, r2b_next = r2b, qa_next = qa, qb_next = qb;
-                if (j + V::L < end) {
-                  squared_distances(j + V::L, r2a_next, r2b_next);
+                if (j + L < end) {
+                  squared_distances(j + L, r2a_next, r2b_next);
                   qa_next = V::sqrt(r2a_next);
                   qb_next = V::sqrt(r2b_next);
                 }
@@ -266,7 +270,8 @@ void pair_sums_impl(const PairSumInput& in) {
               }
             };
             using vec = typename V::vec;
-            pipelined(j, act_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+            pipelined(j, act_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb)
+                                      PCDD_INLINE_LAMBDA {
               const vec ka = V::select(V::less(r2a, s2), poly(qa));
               const vec kb = V::select(V::less(r2b, s2), poly(qb));
               const vec w = V::load(bw + j);
@@ -274,7 +279,8 @@ void pair_sums_impl(const PairSumInput& in) {
               partb = V::fmadd(kb, w, partb);
               V::store(ba + j, V::fmadd(kb, vwb, V::fmadd(ka, vwa, V::load(ba + j))));
             });
-            pipelined(act_end, pas_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb) {
+            pipelined(act_end, pas_end, [&](std::size_t j, vec r2a, vec r2b, vec qa, vec qb)
+                                            PCDD_INLINE_LAMBDA {
               const vec w = V::load(bw + j);
               parta = V::fmadd(V::select(V::less(r2a, s2), poly(qa)), w, parta);
               partb = V::fmadd(V::select(V::less(r2b, s2), poly(qb)), w, partb);
@@ -288,7 +294,7 @@ void pair_sums_impl(const PairSumInput& in) {
           const typename V::vec vx = V::set1(bx[p]), vy = V::set1(by[p]), vwi = V::set1(wi);
           const typename V::vec vz = V::set1(D == 3 ? bz[p] : 0.0);
           typename V::vec part = zero;
-          auto squared_distance = [&](std::size_t j) {
+          auto squared_distance = [&](std::size_t j) PCDD_INLINE_LAMBDA {
             const typename V::vec dx = V::sub(vx, V::load(bx + j));
             const typename V::vec dy = V::sub(vy, V::load(by + j));
             typename V::vec r2 = V::mul(dx, dx);
@@ -299,7 +305,7 @@ void pair_sums_impl(const PairSumInput& in) {
             }
             return r2;
           };
-          std::size_t j = (p + 1) / V::L * V::L;
+          std::size_t j = (p + 1) / L * L;
           if (j < act_end) {  // the first step: lanes up to p masked
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside =
@@ -307,9 +313,9 @@ void pair_sums_impl(const PairSumInput& in) {
             const typename V::vec k = V::select(inside, kernel(r2));
             part = V::fmadd(k, V::load(bw + j), part);
             V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
-            j += V::L;
+            j += L;
           }
-          for (; j < act_end; j += V::L) {
+          for (; j < act_end; j += L) {
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside = V::less(r2, s2);
             if (V::none(inside)) continue;
@@ -317,7 +323,7 @@ void pair_sums_impl(const PairSumInput& in) {
             part = V::fmadd(k, V::load(bw + j), part);
             V::store(ba + j, V::fmadd(k, vwi, V::load(ba + j)));
           }
-          for (j = act_end; j < pas_end; j += V::L) {
+          for (j = act_end; j < pas_end; j += L) {
             const typename V::vec r2 = squared_distance(j);
             const typename V::mask inside = V::less(r2, s2);
             if (V::none(inside)) continue;
@@ -332,9 +338,10 @@ void pair_sums_impl(const PairSumInput& in) {
 }
 
 // The kernel `kernel` of Kernels (kernel_registry.hpp) in `dim` dimensions.
-template <class... Ks>
+template <class V, class... Ks>
 void pair_sums_of(KernelTypeList<Ks...>, std::size_t kernel, int dim, const PairSumInput& in) {
   std::size_t k = 0;
-  ((k++ == kernel ? (dim == 2 ? pair_sums_impl<Ks, 2>(in) : pair_sums_impl<Ks, 3>(in)) : void()),
+  ((k++ == kernel ? (dim == 2 ? pair_sums_impl<V, Ks, 2>(in) : pair_sums_impl<V, Ks, 3>(in))
+                  : void()),
    ...);
 }
