@@ -198,10 +198,15 @@ TEST(PorosityEstimator, EveryInstructionSetEqualsIndependentReference) {
     }
   });
   EXPECT_GE(tried, 1);
-  // The automatic choice is one of the available sets, never "automatic" itself.
+  // The automatic choice is one of the available sets; it reports "automatic" itself only on
+  // a CPU whose best target has no name here (NEON, SSE4 without AVX2), never where AVX2 is.
   const pcdd::KernelPorosityEstimator est(options_2d());
-  EXPECT_NE(est.instruction_set(), pcdd::PorositySimd::automatic);
   EXPECT_TRUE(pcdd::KernelPorosityEstimator::instruction_set_available(est.instruction_set()));
+  if (est.instruction_set() == pcdd::PorositySimd::automatic) {
+    EXPECT_FALSE(pcdd::KernelPorosityEstimator::instruction_set_available(pcdd::PorositySimd::avx2));
+  } else if (pcdd::KernelPorosityEstimator::instruction_set_available(pcdd::PorositySimd::avx512)) {
+    EXPECT_EQ(est.instruction_set(), pcdd::PorositySimd::avx512);
+  }
 }
 
 // The cell edge follows the set's density (about 16 points per cell, clamped to

@@ -163,7 +163,9 @@ class KernelPorosityEstimator {
   int axes_[3] = {0, 1, 2};  // working-frame axis k is input axis axes_[k] (2D: in-plane axes)
   std::vector<MirrorPlane> mirror_planes_;  // in units of s, as the points
   std::vector<MirrorCylinder> mirror_cylinders_;
-  PorositySimd simd_ = PorositySimd::scalar;  // the one in use (never `automatic`)
+  // The one in use; `automatic` only when Highway's best target on this CPU has no name here
+  // (NEON, or SSE4 on an x86 without AVX2): it is then that target's code that runs.
+  PorositySimd simd_ = PorositySimd::scalar;
   mutable PorosityWorkspace work_;
 };
 
