@@ -56,3 +56,11 @@ add_test(NAME openfoam_coupling.riser_settings_refused
           $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts> $<TARGET_FILE:pcdd-riser-stats>
           $<TARGET_FILE:pcdd-demo>)
 set_tests_properties(openfoam_coupling.riser_settings_refused PROPERTIES LABELS openfoam-coupling TIMEOUT 300)
+# Allrun twice in one folder: the second run takes only its own settings; Allclean restores the
+# files Allrun edits.
+add_test(NAME openfoam_coupling.riser_rerun
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/riser_rerun_check.py
+          ${PROJECT_SOURCE_DIR}/tutorials/microRiser ${CMAKE_CURRENT_BINARY_DIR}/work-rerun
+          $<TARGET_FILE:pcddFoam> $<TARGET_FILE:pcdd-liggghts> $<TARGET_FILE:pcdd-riser-stats>
+          $<TARGET_FILE:pcdd-demo>)
+set_tests_properties(openfoam_coupling.riser_rerun PROPERTIES LABELS openfoam-coupling TIMEOUT 600)
