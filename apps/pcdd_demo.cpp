@@ -3,6 +3,7 @@
 // 2.5 mm × 40 mm slab, calibrates λ, prints the kernel porosity distribution, the riser's
 // reference velocities and carrying capacity, and the drag every law gives at the terminal
 // slip velocity, as a ratio to the particle's net weight.
+#include "pcdd/constants.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,7 +44,7 @@ int main() try {
   estimator.solid_sums(xyz.data(), diam.data(), c.n, c.n, sums);
   double total = 0.0;
   for (double s : sums) total += s;
-  const double v_p = M_PI * c.d * c.d * c.d / 6.0;
+  const double v_p = pcdd::kPi * c.d * c.d * c.d / 6.0;
   const double filling = c.n * v_p / (c.width * c.height * c.d);
   const double lambda = pcdd::calibrate_lambda(total, c.n, filling);
   const pcdd::PorosityResult res = estimator.porosity_from_sums(sums, lambda);

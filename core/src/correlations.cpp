@@ -1,4 +1,5 @@
 // Correlations for post-processing; formulas and sources in pcdd/correlations.hpp.
+#include "pcdd/constants.hpp"
 #include "pcdd/correlations.hpp"
 
 #include <cmath>
@@ -122,7 +123,7 @@ double wen_yu_minimum_fluidisation_velocity(const ParticleGas& pg) {
 double terminal_velocity_schiller_naumann(const ParticleGas& pg) {
   validate(pg);
   const double d = pg.diameter;
-  const double weight = (pg.particle_density - pg.gas_density) * pg.gravity * M_PI * d * d * d / 6.0;
+  const double weight = (pg.particle_density - pg.gas_density) * pg.gravity * pcdd::kPi * d * d * d / 6.0;
   const double u_stokes = (pg.particle_density - pg.gas_density) * pg.gravity * d * d / (18.0 * pg.gas_viscosity);
   const drag::SchillerNaumann law;
   auto excess_drag = [&](double u) {

@@ -1,4 +1,5 @@
 // Di Felice drag as β; formula and derivation in drag/DiFelice.hpp.
+#include "pcdd/constants.hpp"
 #include <cmath>
 
 #include "pcdd/drag/DiFelice.hpp"
@@ -21,7 +22,7 @@ double DiFelice::beta(const DragInput& in) const {
   const double re_s = w / nu_s;
   // (0.63 + 4.8/√Re_s)² |w| = 0.3969 |w| + 6.048 √(|w| ν_s) + 23.04 ν_s
   const double cd_w = 0.3969 * w + 6.048 * std::sqrt(w * nu_s) + 23.04 * nu_s;
-  return M_PI * in.diameter * in.diameter / 8.0 * in.gas_density * std::pow(eps, 2.0 - chi(re_s)) *
+  return pcdd::kPi * in.diameter * in.diameter / 8.0 * in.gas_density * std::pow(eps, 2.0 - chi(re_s)) *
          cd_w;
 }
 

@@ -1,4 +1,5 @@
 // Ergun drag as β; formula and derivation in drag/Ergun.hpp.
+#include "pcdd/constants.hpp"
 #include <cmath>
 #include <limits>
 
@@ -27,8 +28,8 @@ double Ergun::beta(const DragInput& in) const {
   const double phi = 1.0 - eps;
   const double d = in.diameter;
   // A/6 is exactly 25 for A = 150: the published law's β to the last bit.
-  return viscous_ / 6.0 * M_PI * in.gas_viscosity * d * phi / eps +
-         inertial_ * M_PI / 6.0 * in.gas_density * d * d * in.slip;
+  return viscous_ / 6.0 * pcdd::kPi * in.gas_viscosity * d * phi / eps +
+         inertial_ * pcdd::kPi / 6.0 * in.gas_density * d * d * in.slip;
 }
 
 }  // namespace pcdd::drag

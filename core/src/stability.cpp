@@ -1,4 +1,5 @@
 // Time scales for DEM/CFD step checks; formulas and sources in pcdd/stability.hpp.
+#include "pcdd/constants.hpp"
 #include "pcdd/stability.hpp"
 
 #include <algorithm>
@@ -20,7 +21,7 @@ double linear_damping_coefficient(double k, double e, double m) {
   require_unit_interval("restitution", e);
   require_positive("effective_mass", m);
   const double ln_e = std::log(e);
-  return 2.0 * std::sqrt(m * k) * std::fabs(ln_e) / std::sqrt(M_PI * M_PI + ln_e * ln_e);
+  return 2.0 * std::sqrt(m * k) * std::fabs(ln_e) / std::sqrt(pcdd::kPi * pcdd::kPi + ln_e * ln_e);
 }
 
 double linear_contact_time(double k, double e, double m) {
@@ -28,7 +29,7 @@ double linear_contact_time(double k, double e, double m) {
   require_unit_interval("restitution", e);
   require_positive("effective_mass", m);
   const double ln_e = std::log(e);
-  return std::sqrt(m / k) * std::sqrt(M_PI * M_PI + ln_e * ln_e);
+  return std::sqrt(m / k) * std::sqrt(pcdd::kPi * pcdd::kPi + ln_e * ln_e);
 }
 
 double linear_contact_time_from_damping(double k, double gamma, double m) {
@@ -38,7 +39,7 @@ double linear_contact_time_from_damping(double k, double gamma, double m) {
   const double omega2 = k / m - gamma * gamma / (4.0 * m * m);
   if (!(omega2 > 0.0))
     throw InvalidArgument("damping", "must be below critical damping 2 sqrt(m_eff k)");
-  return M_PI / std::sqrt(omega2);
+  return pcdd::kPi / std::sqrt(omega2);
 }
 
 double rayleigh_time(double radius, double density, double youngs_modulus, double nu) {
@@ -48,7 +49,7 @@ double rayleigh_time(double radius, double density, double youngs_modulus, doubl
   require_finite("poisson_ratio", nu);
   if (!(nu > -1.0 && nu < 0.5)) throw InvalidArgument("poisson_ratio", "must lie in (-1, 0.5)");
   const double shear_modulus = youngs_modulus / (2.0 * (1.0 + nu));
-  return M_PI * radius * std::sqrt(density / shear_modulus) / (0.1631 * nu + 0.8766);
+  return pcdd::kPi * radius * std::sqrt(density / shear_modulus) / (0.1631 * nu + 0.8766);
 }
 
 double effective_youngs_modulus(double e_i, double nu_i, double e_j, double nu_j) {
@@ -68,7 +69,7 @@ double hertz_contact_time(double m, double r, double e_star, double v) {
   require_positive("impact_velocity", v);
   // I = ∫0^1 (1 − x^n)^(−1/2) dx = Γ(1/n) Γ(1/2) / (n Γ(1/n + 1/2)), n = 5/2.
   const double n = 2.5;
-  const double integral = std::tgamma(1.0 / n) * std::sqrt(M_PI) / (n * std::tgamma(1.0 / n + 0.5));
+  const double integral = std::tgamma(1.0 / n) * std::sqrt(pcdd::kPi) / (n * std::tgamma(1.0 / n + 0.5));
   const double delta_max = std::pow(15.0 * m * v * v / (16.0 * e_star * std::sqrt(r)), 0.4);
   return 2.0 * integral * delta_max / v;
 }
@@ -104,7 +105,7 @@ double vdw_time_scale(double m, double k) {
   require_positive("effective_mass", m);
   require_non_negative("vdw_stiffness", k);
   if (k == 0.0) return std::numeric_limits<double>::infinity();
-  return M_PI * std::sqrt(m / k);
+  return pcdd::kPi * std::sqrt(m / k);
 }
 
 double dem_time_step_limit(double a, double b, double steps) {

@@ -10,8 +10,8 @@ if (particleSource)
 {
     const pcdd::foam::ParticleSet& set =
         pcddFoam::sourceParticles(*particleSource, runTime);
-    // Concurrent scheme, the same particles as the last step: the DEM is sent the gas at the
-    // particles of the last step (lastGas, createParticles.H) before the new state is mapped,
+    // Concurrent scheme, no particle new since the last step: the DEM is sent the gas at the
+    // particles of the last step (lastGas, gasAtLastParticles.H) before the new state is mapped,
     // so that it waits only for β_i, not for the overlaps (the gas maps while the DEM
     // integrates). Otherwise the new state is mapped first, as the sequential scheme does.
     const bool reuse = concurrentScheme && lastGas.matches(set);
