@@ -64,3 +64,13 @@ target_link_libraries(openfoam_test_file_particle_source PRIVATE
   pcdd::foam_particles GTest::gtest_main pcdd_warnings)
 gtest_discover_tests(openfoam_test_file_particle_source TEST_PREFIX "openfoam."
   DISCOVERY_TIMEOUT 60 PROPERTIES LABELS openfoam)
+
+# Unit test of the concurrent scheme's look-ahead (gasAtLastParticles: matching by id).
+add_executable(openfoam_test_gas_at_last_particles test_gas_at_last_particles.cpp)
+target_link_libraries(openfoam_test_gas_at_last_particles PRIVATE
+  pcdd::foam_coupling GTest::gtest_main)
+# One ctest for the binary: OpenFOAM's start-up needs its etc/ (the environment below), which a
+# discovery run at build time would not have.
+add_test(NAME openfoam.gas_at_last_particles COMMAND openfoam_test_gas_at_last_particles)
+set_tests_properties(openfoam.gas_at_last_particles PROPERTIES
+  ENVIRONMENT "${OpenFOAM_RUNTIME_ENV}" LABELS openfoam TIMEOUT 60)
