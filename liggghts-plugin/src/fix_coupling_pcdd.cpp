@@ -10,11 +10,11 @@
 // diverges for Δt > 2τ). Each DEM step j is two analytic half steps around its time t_j, with
 // F_o of step j (the forces at x_j) held over both, as Verlet holds f over its two half kicks:
 //   post_force of step j: v_A (the velocity there, after the first half kick) → left half →
-//     v_j, the analytic velocity at t_j → right half → v_R. f is set to m (v_j − v_A)/(Δt/2)
-//     for final_integrate (which then gives v_j up to round-off); v_j and
-//     f_R = m (v_R − v_j)/(Δt/2) are kept per atom;
-//   end_of_step of step j: v = v_j exactly and f = f_R, so the next initial_integrate gives
-//     v_A of step j+1 = v_j + Δt/2 f_R/m (= v_R up to round-off) and x_{j+1} = x_j + Δt v_A.
+//     v_j, the analytic velocity at t_j → right half → v_R. v is set to v_j and f to 0, so
+//     final_integrate (v += Δt/2 f/m) leaves v_j exactly; f_R = m (v_R − v_j)/(Δt/2) is kept
+//     per atom (pcdd::DragHalfSteps::next_force);
+//   end_of_step of step j: f = f_R, so the next initial_integrate gives v_A of step j+1 =
+//     v_j + Δt/2 f_R/m (= v_R up to round-off) and x_{j+1} = x_j + Δt v_A.
 // END_OF_STEP runs after every fix's final_integrate, so the order of the integrator fixes
 // does not matter; fixes that add forces must come before this one (init() stops otherwise:
 // their force would be overwritten).
@@ -231,6 +231,7 @@ void FixCouplingPcdd::handshake() {
          "fix porosity/kernel)");
   steps_per_coupling_ = n;
   dem_dt_ = update->dt;
+  drag_.set_half_step(0.5 * update->dt);
   coupled_ = true;
 }
 
@@ -264,20 +265,17 @@ void FixCouplingPcdd::post_force(int /*vflag*/) {
 
 void FixCouplingPcdd::end_of_step() {
   // The analytic state of this step (see the top of the file): after every final_integrate.
+  // v is v_j already (post_force set it and f = 0 for final_integrate): only the force of the
+  // next first half kick is set, one copy per run of group particles.
   const int nlocal = atom->nlocal;
   double** v = atom->v;
-  double** f = atom->f;
-  Kick* kick = kick_.data();
-  for (int i = 0; i < nlocal; ++i) {
-    Kick& kk = kick[i];
-    if (kk.pending == kNothing) continue;
-    double* vi = v[i];
-    for (int k = 0; k < 3; ++k) vi[k] = kk.v[k];
-    if (kk.pending == kVelocityAndForce) {
-      double* fi = f[i];
-      for (int k = 0; k < 3; ++k) fi[k] = kk.f[k];
-    }
-    kk.pending = kNothing;
+  if (pending_force_) {
+    double* f = flat_per_atom(atom->f);
+    const double* next = drag_.next_force();
+    for_group_ranges([&](int first, int last) {
+      std::memcpy(f + 3 * first, next + 3 * first, sizeof(double) * 3 * (last - first));
+    });
+    pending_force_ = false;
   }
   if (update->ntimestep != update->laststep) return;
   // The last step of the run: the torque nve/sphere's next initial_integrate would use (it is
@@ -308,46 +306,57 @@ const double* FixCouplingPcdd::porosity_values() const {
   return k < 0 ? nullptr : modify->fix[k]->vector_atom;
 }
 
-void FixCouplingPcdd::both_halves_step() {
-  // Both halves of a DEM step inside one coupling step (no exchange between them: 2n − 1 of
-  // every 2n post_force calls), in one pass over the particles, reading LIGGGHTS' v and f in
-  // place (pcdd::drag_both_halves): f becomes the force for final_integrate, the kick keeps v_j
-  // and the next half kick's force for end_of_step.
-  const double h = 0.5 * update->dt;
+double* FixCouplingPcdd::flat_per_atom(double** array) const {
+  // LIGGGHTS allocates x, v and f as one block of 3 nmax doubles (memory->grow) with row
+  // pointers into it; the passes of pcdd::DragHalfSteps read the block. Checked, not assumed.
   const int nlocal = atom->nlocal;
-  const int* mask = atom->mask;
-  const double* rmass = atom->rmass;
-  double** v = atom->v;
-  double** f = atom->f;
-  StepData* step = step_.data();
-  Kick* kick = kick_.data();
-  double total[3] = {0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    StepData& s = step[i];
-    const double m = rmass[i];
-    if (s.mass != m) set_half_step_gain(s, m, h);
-    Kick& kk = kick[i];
-    drag_both_halves(s, m, h, v[i], f[i], kk.v, kk.f, total);
-    kk.pending = kVelocityAndForce;
+  if (nlocal == 0) return nullptr;
+  if (array[nlocal - 1] != array[0] + 3 * (nlocal - 1))
+    error->one(FLERR, "fix coupling/pcdd: a per-atom array of LIGGGHTS is not one block of 3 "
+                      "doubles per atom (this build of LIGGGHTS allocates it differently)");
+  return array[0];
+}
+
+template <class Range>
+void FixCouplingPcdd::for_group_ranges(Range range) const {
+  // Runs of consecutive local atoms in the group: the whole of them for group all.
+  const int nlocal = atom->nlocal;
+  if (igroup == 0) {
+    if (nlocal > 0) range(0, nlocal);
+    return;
   }
-  for (int k = 0; k < 3; ++k) total_impulse_[k] += total[k];
-  halves_done_ += 2;
+  const int* mask = atom->mask;
+  for (int i = 0; i < nlocal;) {
+    if (!(mask[i] & groupbit)) {
+      ++i;
+      continue;
+    }
+    int last = i + 1;
+    while (last < nlocal && (mask[last] & groupbit)) ++last;
+    range(i, last);
+    i = last;
+  }
 }
 
 void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
+  // In place on LIGGGHTS' v and f (pcdd::DragHalfSteps, core/include/pcdd/drag_half_steps.hpp).
+  const double* mass = atom->rmass;
+  double* v = flat_per_atom(atom->v);
+  double* f = flat_per_atom(atom->f);
   // Most steps: both halves in the open coupling step, one pass (no momentum to send after
   // the left half, no gas data to fetch before the right one).
   if (left_half && right_half && have_interval_ && halves_done_ + 1 != 2 * steps_per_coupling_) {
-    both_halves_step();
+    for_group_ranges([&](int first, int last) { drag_.both_halves(first, last, mass, v, f); });
+    pending_force_ = true;
+    halves_done_ += 2;
     return;
   }
-  // The other steps, in place on LIGGGHTS' v and f (no copies): the step that closes a
-  // coupling step (left half, momentum to the CFD side, its gas data, right half), the setup
-  // (right half only) and a run's last step (left half only). Per particle the arithmetic of
-  // half_kick for each half, so a run split by a restart there repeats it bitwise.
+  // The other steps: the step that closes a coupling step (left half, momentum to the CFD
+  // side, its gas data, right half), the setup (right half only) and a run's last step (left
+  // half only). The right half has the same arithmetic whether it follows a left half or the
+  // setup, so a run split by a restart there repeats it bitwise.
   if (left_half) {
-    left_half_kick();
+    for_group_ranges([&](int first, int last) { drag_.left_half(first, last, mass, v, f); });
     if (have_interval_) ++halves_done_;
     if (have_interval_ && halves_done_ == 2 * steps_per_coupling_) {
       const std::string why = collective([this] { send_momentum(); });
@@ -356,69 +365,18 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
     }
   }
   if (!right_half) return;
-  if (!have_interval_) exchange_state(left_half);
-  right_half_kick(left_half);
+  if (!have_interval_) exchange_state();
+  if (left_half) {
+    for_group_ranges(
+        [&](int first, int last) { drag_.right_half_after_left(first, last, mass, v); });
+    pending_force_ = true;
+  } else {
+    for_group_ranges([&](int first, int last) { drag_.right_half(first, last, mass, v, f); });
+  }
   ++halves_done_;
 }
 
-template <class Kick1>
-void FixCouplingPcdd::each_half_kick(Kick1 kick_one) {
-  // Every particle of the group with its step data (the gain set for its mass), its kick and
-  // the run's impulse total, for one half kick.
-  const double h = 0.5 * update->dt;
-  const int nlocal = atom->nlocal;
-  const int* mask = atom->mask;
-  const double* rmass = atom->rmass;
-  double total[3] = {0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    StepData& s = step_[i];
-    const double m = rmass[i];
-    if (s.mass != m) set_half_step_gain(s, m, h);
-    kick_one(i, s, m, h, kick_[i], total);
-  }
-  for (int k = 0; k < 3; ++k) total_impulse_[k] += total[k];
-}
-
-void FixCouplingPcdd::left_half_kick() {
-  // With no open coupling step (not reached in a run: every setup opens one) the particles
-  // have no gas data: the half step is then free motion under F_o.
-  double** v = atom->v;
-  double** f = atom->f;
-  each_half_kick([v, f](int i, StepData& s, double m, double h, Kick& kk, double* total) {
-    for (int k = 0; k < 3; ++k) {
-      const double f_raw = f[i][k];
-      const double v_old = v[i][k];
-      const double v_j = v_old + drag_half_step(s, k, v_old, f_raw, m, h, total);
-      // f for final_integrate (v → v_j up to round-off; end_of_step sets v_j exactly); F_o
-      // kept in the kick's force slot for the right half of the same step.
-      f[i][k] = m * (v_j - v_old) / h;
-      kk.v[k] = v_j;
-      kk.f[k] = f_raw;
-    }
-    kk.pending = kVelocity;
-  });
-}
-
-void FixCouplingPcdd::right_half_kick(bool after_left) {
-  // From the setup it gives the f initial_integrate uses; after a left half (post_force) the
-  // force of the next half kick, set at end_of_step after this step's final_integrate.
-  double** v = atom->v;
-  double** f = atom->f;
-  each_half_kick([v, f, after_left](int i, StepData& s, double m, double h, Kick& kk, double* total) {
-    for (int k = 0; k < 3; ++k) {
-      const double f_raw = after_left ? kk.f[k] : f[i][k];
-      const double v_left = after_left ? kk.v[k] : v[i][k];
-      const double v_right = v_left + drag_half_step(s, k, v_left, f_raw, m, h, total);
-      const double f_right = m * (v_right - v_left) / h;
-      if (after_left) kk.f[k] = f_right;
-      else f[i][k] = f_right;
-    }
-    if (after_left) kk.pending = kVelocityAndForce;
-  });
-}
-
-void FixCouplingPcdd::exchange_state(bool after_left) {
+void FixCouplingPcdd::exchange_state() {
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
   const double* eps = use_kernel_porosity_ ? porosity_values() : nullptr;
@@ -441,7 +399,7 @@ void FixCouplingPcdd::exchange_state(bool after_left) {
     s.id.push_back(atom->tag[i]);
     for (int k = 0; k < 3; ++k) {
       s.position.push_back(atom->x[i][k]);
-      s.velocity.push_back(after_left ? kick_[i].v[k] : atom->v[i][k]);
+      s.velocity.push_back(atom->v[i][k]);  // v_j (after a left half too: it sets v)
     }
     s.diameter.push_back(2.0 * atom->radius[i]);
     s.porosity.push_back(eps ? eps[i] : 1.0);
@@ -453,19 +411,13 @@ void FixCouplingPcdd::exchange_state(bool after_left) {
   });
   if (!why.empty()) fail(why);
   const double me = comm->me;
-  const double h = 0.5 * update->dt;
   for (std::size_t j = 0; j < local.size(); ++j) {
     const int i = local[j];
-    StepData& st = step_[i];
-    st.beta = fl.beta[j];
     const double d = 2.0 * atom->radius[i];
     const double vp = kPi * d * d * d / 6.0;
-    for (int k = 0; k < 3; ++k) {
-      st.u[k] = fl.gas_velocity[3 * j + k];
-      st.f_gas[k] = -vp * fl.pressure_gradient[3 * j + k];
-      st.impulse[k] = 0.0;
-    }
-    set_half_step_gain(st, atom->rmass[i], h);
+    double f_gas[3];
+    for (int k = 0; k < 3; ++k) f_gas[k] = -vp * fl.pressure_gradient[3 * j + k];
+    drag_.set_gas(i, fl.beta[j], &fl.gas_velocity[3 * j], f_gas, atom->rmass[i]);
     double* row = data_[i];
     row[kHasData] = 1.0;
     row[kSourceRank] = me;
@@ -487,19 +439,20 @@ void FixCouplingPcdd::send_momentum() {
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
     m.id.push_back(atom->tag[i]);
-    for (int k = 0; k < 3; ++k) m.impulse.push_back(step_[i].impulse[k]);
+    for (int k = 0; k < 3; ++k) m.impulse.push_back(drag_.impulse(i, k, halves_done_));
     source.push_back(static_cast<int>(data_[i][kSourceRank]));
   }
   m.id.insert(m.id.end(), removed_tags_.begin(), removed_tags_.end());
   m.impulse.insert(m.impulse.end(), removed_impulse_.begin(), removed_impulse_.end());
   source.insert(source.end(), removed_source_.begin(), removed_source_.end());
+  // The run's total (f_cpl[1..3]): this step's impulses, of the particles here and removed.
+  for (std::size_t j = 0; j < m.impulse.size(); ++j) closed_impulse_[j % 3] += m.impulse[j];
   removed_tags_.clear();
   removed_impulse_.clear();
   removed_source_.clear();
-  for (int i = 0; i < nlocal; ++i) {
-    data_[i][kHasData] = 0.0;
-    step_[i] = StepData{};  // no gas data until the next exchange (free motion: mass 0)
-  }
+  // No gas data until the next exchange, which follows at once (the right half of this step,
+  // or the setup of the next run): no half step uses the entries of drag_ in between.
+  for (int i = 0; i < nlocal; ++i) data_[i][kHasData] = 0.0;
   have_interval_ = false;
   halves_done_ = 0;
   ++coupling_steps_;
@@ -516,54 +469,61 @@ void FixCouplingPcdd::send_momentum() {
 void FixCouplingPcdd::particle_removed(int i) {
   if (data_[i][kHasData] == 0.0) return;
   removed_tags_.push_back(atom->tag[i]);
-  for (int k = 0; k < 3; ++k) removed_impulse_.push_back(step_[i].impulse[k]);
+  for (int k = 0; k < 3; ++k) removed_impulse_.push_back(drag_.impulse(i, k, halves_done_));
   removed_source_.push_back(static_cast<int>(data_[i][kSourceRank]));
+}
+
+void FixCouplingPcdd::run_impulse(double total[3]) const {
+  // The closed coupling steps, and the open one so far: its particles here and those removed.
+  for (int k = 0; k < 3; ++k) total[k] = closed_impulse_[k];
+  if (!have_interval_) return;
+  const int* mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((mask[i] & groupbit) && data_[i][kHasData] != 0.0)
+      for (int k = 0; k < 3; ++k) total[k] += drag_.impulse(i, k, halves_done_);
+  for (std::size_t j = 0; j < removed_impulse_.size(); ++j) total[j % 3] += removed_impulse_[j];
 }
 
 double FixCouplingPcdd::compute_vector(int i) {
   if (i < 3) {
-    double all = 0.0;
-    MPI_Allreduce(&total_impulse_[i], &all, 1, MPI_DOUBLE, MPI_SUM, world);
-    return all;
+    double mine[3], all[3];
+    run_impulse(mine);
+    MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+    return all[i];
   }
   return static_cast<double>(coupling_steps_);
 }
 
 void FixCouplingPcdd::grow_arrays(int nmax) {
   memory->grow(data_, nmax, kColumns, "coupling/pcdd:data");
-  step_.resize(nmax);
-  kick_.resize(nmax);
+  drag_.resize(nmax);
 }
 
 void FixCouplingPcdd::copy_arrays(int i, int j, int /*delflag*/) {
   std::memcpy(data_[j], data_[i], sizeof(double) * kColumns);
-  step_[j] = step_[i];
-  kick_[j] = kick_[i];
+  drag_.copy(i, j);
 }
 
 void FixCouplingPcdd::set_arrays(int i) {
   // A particle created during a coupling step has no gas data until the next step: no drag.
   for (int k = 0; k < kColumns; ++k) data_[i][k] = 0.0;
-  step_[i] = StepData{};
-  kick_[i] = Kick{};
+  drag_.clear(i);
 }
 
 int FixCouplingPcdd::pack_exchange(int i, double* buf) {
   for (int k = 0; k < kColumns; ++k) buf[k] = data_[i][k];
-  std::memcpy(buf + kColumns, &step_[i], sizeof(StepData));
-  std::memcpy(buf + kColumns + kStepValues, &kick_[i], sizeof(Kick));
-  return kColumns + kStepValues + kKickValues;
+  drag_.pack(i, buf + kColumns);
+  return kColumns + DragHalfSteps::kValuesPerParticle;
 }
 
 int FixCouplingPcdd::unpack_exchange(int nlocal, double* buf) {
   for (int k = 0; k < kColumns; ++k) data_[nlocal][k] = buf[k];
-  std::memcpy(&step_[nlocal], buf + kColumns, sizeof(StepData));
-  std::memcpy(&kick_[nlocal], buf + kColumns + kStepValues, sizeof(Kick));
-  return kColumns + kStepValues + kKickValues;
+  drag_.unpack(nlocal, buf + kColumns);
+  return kColumns + DragHalfSteps::kValuesPerParticle;
 }
 
 double FixCouplingPcdd::memory_usage() {
-  return double(atom->nmax) * (kColumns + kStepValues + kKickValues) * sizeof(double);
+  return double(atom->nmax) * (kColumns + DragHalfSteps::kValuesPerParticle) * sizeof(double);
 }
 
 }  // namespace pcdd::liggghts

@@ -74,23 +74,12 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   void particle_removed(int i);
 
  private:
-  // Per-atom state, in three records that travel with the atoms between ranks (grow_arrays ...
-  // unpack_exchange). What every DEM step reads and writes is kept apart from what it does not,
-  // each in one contiguous record per atom: the step's work is then a few cache lines per
-  // particle (it was a 38-double row walked in five passes).
-  //
-  // StepData: the gas data of the open coupling step and the drag impulse accumulated over it
-  // (pcdd::ParticleGasData, core/include/pcdd/drag_half_steps.hpp: what the two analytic half
-  // steps of a DEM step read). mass 0 = gain not computed yet, e.g. a particle created during the
-  // step, which moves freely until the next.
-  using StepData = pcdd::ParticleGasData;
-  // Kick: from post_force to end_of_step of one step, the analytic velocity at the step's time
-  // (v_j) and the force for the next step's first half kick (f_R), and what end_of_step sets.
-  struct Kick {
-    double v[3];
-    double f[3];
-    double pending;  // a Pending value
-  };
+  // Per-atom state, in two parts that travel with the atoms between ranks (grow_arrays ...
+  // unpack_exchange). What every DEM step reads and writes is pcdd::DragHalfSteps
+  // (core/include/pcdd/drag_half_steps.hpp): the gas data of the open coupling step as arrays
+  // in LIGGGHTS' atom order, the impulse accumulated over it and the force of the next half
+  // kick; each step is one pass over them and LIGGGHTS' v and f, and end_of_step one copy.
+  // data_ holds what is read once per coupling step or run.
   // Columns of data_ (read once per coupling step or run): whether the particle got gas data
   // this coupling step and the rank that passed its state to the CFD side; at the last step of
   // a run the forces F_o of its post_force (kO*), and at its end_of_step the torque (kT*),
@@ -100,26 +89,22 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
     kHasData, kSourceRank,
     kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kSx, kSy, kSz, kWx, kWy, kWz, kStored, kColumns
   };
-  // Both are copied and exchanged as plain doubles (memcpy).
-  static_assert(std::is_trivially_copyable_v<StepData> && sizeof(StepData) == 12 * sizeof(double));
-  static_assert(std::is_trivially_copyable_v<Kick> && sizeof(Kick) == 7 * sizeof(double));
-  static constexpr int kStepValues = static_cast<int>(sizeof(StepData) / sizeof(double));
-  static constexpr int kKickValues = static_cast<int>(sizeof(Kick) / sizeof(double));
   enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
-  enum Pending { kNothing = 0, kVelocity = 1, kVelocityAndForce = 2 };
   void handshake();
   // Setup of a run resumed from a restart file at the step it was written: the stored F_o and
   // torque replace the ones LIGGGHTS' setup computed, for the particles whose state is unchanged.
   void use_stored_forces();
   void drag_step(bool left_half, bool right_half);
-  void both_halves_step();  // drag_step's two halves in one pass, inside a coupling step
-  template <class Kick1>
-  void each_half_kick(Kick1 kick_one);  // kick_one(i, step, m, h, kick, total) per particle
-  void left_half_kick();                 // drag_step's left half, in place
-  void right_half_kick(bool after_left);  // its right half (from v_j of the left, or from v)
-  // The state sent to the CFD side: velocities after the left half (the kicks' v_j) or v.
-  void exchange_state(bool after_left);
+  // LIGGGHTS' per-atom x, v or f as the one block of 3 doubles per atom it is (checked).
+  double* flat_per_atom(double** array) const;
+  // range(first, last) for each run of consecutive local atoms of the group.
+  template <class Range>
+  void for_group_ranges(Range range) const;
+  // The state sent to the CFD side: positions and v_j (v, after a left half too).
+  void exchange_state();
   void send_momentum();
+  // This rank's drag impulse of the run so far: closed coupling steps and the open one.
+  void run_impulse(double total[3]) const;
   // Runs `call` (a CFD call) on every rank; "" if it succeeded on all ranks, else the message
   // of the lowest rank where it threw (the same on every rank).
   std::string collective(const std::function<void()>& call);
@@ -158,11 +143,13 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   long coupling_steps_ = 0;
   long stored_step_ = -1;    // step of the kStored values of this process (-1: none)
   long restored_step_ = -1;  // step of the values read from a restart file (-1: none or used)
-  double total_impulse_[3] = {0.0, 0.0, 0.0};  // this rank's share, all steps so far
+  // This rank's share of the drag impulse of the closed coupling steps (the run's total:
+  // run_impulse).
+  double closed_impulse_[3] = {0.0, 0.0, 0.0};
 
   double** data_ = nullptr;
-  std::vector<StepData> step_;  // per atom (nmax)
-  std::vector<Kick> kick_;      // per atom (nmax)
+  pcdd::DragHalfSteps drag_;     // per atom (nmax)
+  bool pending_force_ = false;  // end_of_step sets f to drag_.next_force()
   // Per-step buffers, members so that their storage is reused from step to step.
   std::vector<int> local_;                         // exchange_state: local index per particle
   coupling::ParticleState state_;                  // the state sent to the CFD side

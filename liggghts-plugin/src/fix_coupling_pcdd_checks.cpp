@@ -111,8 +111,8 @@ void FixCouplingPcdd::check_relaxation_time() {
   int no_drag = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
-    if (step_[i].beta > 0.0)
-      tau = std::min(tau, relaxation_time_from_beta(particle_mass(i), step_[i].beta));
+    if (drag_.beta(i) > 0.0)
+      tau = std::min(tau, relaxation_time_from_beta(particle_mass(i), drag_.beta(i)));
     else
       ++no_drag;
   }

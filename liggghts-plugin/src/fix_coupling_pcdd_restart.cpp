@@ -90,8 +90,9 @@ constexpr int kPeratomValuesLayout2 = 17;
 }  // namespace
 
 void FixCouplingPcdd::write_restart(FILE* fp) {
-  double impulse[3] = {0.0, 0.0, 0.0};
-  MPI_Reduce(total_impulse_, impulse, 3, MPI_DOUBLE, MPI_SUM, 0, world);
+  double mine[3], impulse[3] = {0.0, 0.0, 0.0};
+  run_impulse(mine);
+  MPI_Reduce(mine, impulse, 3, MPI_DOUBLE, MPI_SUM, 0, world);
   if (have_interval_ && comm->me == 0)
     error->warning(FLERR, (std::string(kStyle) + ": restart file written inside a coupling step (" +
                            std::to_string(halves_done_ / 2) + " of " +
@@ -130,7 +131,7 @@ void FixCouplingPcdd::restart(char* buf) {
   restored_step_ = list[0] != 1.0 ? static_cast<long>(list[7]) : -1;
   coupling_steps_ = static_cast<long>(list[1]);
   // The totals so far belong to rank 0's share (f_cpl sums the shares of all ranks).
-  for (int k = 0; k < 3; ++k) total_impulse_[k] = comm->me == 0 ? list[2 + k] : 0.0;
+  for (int k = 0; k < 3; ++k) closed_impulse_[k] = comm->me == 0 ? list[2 + k] : 0.0;
   if (list[5] != 0.0 && comm->me == 0)
     error->warning(FLERR, (std::string(kStyle) + ": the restart file was written inside a "
                            "coupling step: this run starts a new coupling step at its first "

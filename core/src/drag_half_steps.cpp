@@ -1,0 +1,175 @@
+// The analytic half steps of pcdd/drag_half_steps.hpp. The passes are plain loops over the
+// particles with restrict-qualified pointers: the compiler vectorises them for the baseline
+// instruction set (they are bound by memory traffic, so wider vectors would not help much).
+#include "pcdd/drag_half_steps.hpp"
+
+#include "pcdd/analytic_drag_step.hpp"
+
+namespace pcdd {
+
+void DragHalfSteps::resize(std::size_t n) {
+  const std::size_t old = gain_mass_.size();
+  c_.resize(3 * n);
+  a_.resize(n);
+  gain_.resize(n);
+  impulse_part_.resize(3 * n);
+  next_force_.resize(3 * n);
+  gain_mass_.resize(n);
+  beta_.resize(n);
+  u_.resize(3 * n);
+  f_gas_.resize(3 * n);
+  for (std::size_t i = old; i < n; ++i) clear(i);
+}
+
+void DragHalfSteps::compute_gain(std::size_t i, double m) {
+  const double beta = beta_[i];
+  const double gain = analytic_drag_factor(beta, m, h_) * h_ / m;
+  gain_[i] = gain;
+  a_[i] = gain * beta;
+  for (int k = 0; k < 3; ++k) c_[3 * i + k] = gain * (beta * u_[3 * i + k] + f_gas_[3 * i + k]);
+  gain_mass_[i] = m;
+}
+
+void DragHalfSteps::set_gas(std::size_t i, double beta, const double* u, const double* f_gas,
+                            double m) {
+  beta_[i] = beta;
+  for (int k = 0; k < 3; ++k) {
+    u_[3 * i + k] = u[k];
+    f_gas_[3 * i + k] = f_gas[k];
+    impulse_part_[3 * i + k] = 0.0;
+  }
+  compute_gain(i, m);
+}
+
+void DragHalfSteps::clear(std::size_t i) {
+  beta_[i] = 0.0;
+  gain_mass_[i] = 0.0;  // gain computed at the next pass, for the mass the particle has then
+  gain_[i] = a_[i] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    u_[3 * i + k] = f_gas_[3 * i + k] = c_[3 * i + k] = 0.0;
+    impulse_part_[3 * i + k] = next_force_[3 * i + k] = 0.0;
+  }
+}
+
+void DragHalfSteps::refresh_gains(std::size_t first, std::size_t last, const double* mass) {
+  // One branch-free pass (vectorised) that finds whether any mass changed; the per-particle
+  // pass only when one did.
+  const double* __restrict recorded = gain_mass_.data();
+  int changed = 0;
+  for (std::size_t i = first; i < last; ++i) changed |= recorded[i] != mass[i];
+  if (!changed) return;
+  for (std::size_t i = first; i < last; ++i)
+    if (gain_mass_[i] != mass[i]) compute_gain(i, mass[i]);
+}
+
+namespace {
+
+// The per-step pass of both_halves, with every array restrict-qualified as a parameter (GCC
+// then vectorises it without run-time overlap checks per particle).
+void both_halves_pass(std::size_t first, std::size_t last, double h,
+                      const double* __restrict c, const double* __restrict a,
+                      const double* __restrict g, const double* __restrict m,
+                      double* __restrict part, double* __restrict next, double* __restrict v,
+                      double* __restrict f) {
+  const double inv_h = 1.0 / h, two_h = 2.0 * h;
+  for (std::size_t i = first; i < last; ++i) {
+    const double ai = a[i], gi = g[i], mi = m[i], m_over_h = mi * inv_h;
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = f[j], v_a = v[j];
+      const double dv_left = c[j] - ai * v_a + gi * f_raw;
+      const double v_j = v_a + dv_left;
+      const double dv_right = c[j] - ai * v_j + gi * f_raw;
+      part[j] += mi * (dv_left + dv_right) - two_h * f_raw;
+      v[j] = v_j;
+      f[j] = 0.0;
+      next[j] = m_over_h * dv_right;
+    }
+  }
+}
+
+}  // namespace
+
+void DragHalfSteps::both_halves(std::size_t first, std::size_t last, const double* mass,
+                                double* v, double* f) {
+  refresh_gains(first, last, mass);
+  both_halves_pass(first, last, h_, c_.data(), a_.data(), gain_.data(), mass,
+                   impulse_part_.data(), next_force_.data(), v, f);
+}
+
+void DragHalfSteps::left_half(std::size_t first, std::size_t last, const double* mass,
+                              double* v, double* f) {
+  refresh_gains(first, last, mass);
+  for (std::size_t i = first; i < last; ++i)
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = f[j];
+      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
+      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
+      v[j] += dv;
+      f[j] = 0.0;
+      next_force_[j] = f_raw;
+    }
+}
+
+void DragHalfSteps::right_half_after_left(std::size_t first, std::size_t last,
+                                          const double* mass, const double* v) {
+  refresh_gains(first, last, mass);
+  const double inv_h = 1.0 / h_;
+  for (std::size_t i = first; i < last; ++i)
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = next_force_[j];
+      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
+      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
+      next_force_[j] = mass[i] * inv_h * dv;
+    }
+}
+
+void DragHalfSteps::right_half(std::size_t first, std::size_t last, const double* mass,
+                               const double* v, double* f) {
+  refresh_gains(first, last, mass);
+  const double inv_h = 1.0 / h_;
+  for (std::size_t i = first; i < last; ++i)
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = f[j];
+      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
+      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
+      f[j] = mass[i] * inv_h * dv;
+    }
+}
+
+void DragHalfSteps::copy(std::size_t from, std::size_t to) {
+  double buf[kValuesPerParticle];
+  pack(from, buf);
+  unpack(to, buf);
+}
+
+void DragHalfSteps::pack(std::size_t i, double* buf) const {
+  double* p = buf;
+  for (int k = 0; k < 3; ++k) {
+    *p++ = c_[3 * i + k];
+    *p++ = impulse_part_[3 * i + k];
+    *p++ = next_force_[3 * i + k];
+    *p++ = u_[3 * i + k];
+    *p++ = f_gas_[3 * i + k];
+  }
+  *p++ = a_[i];
+  *p++ = gain_[i];
+  *p++ = gain_mass_[i];
+  *p++ = beta_[i];
+}
+
+void DragHalfSteps::unpack(std::size_t i, const double* buf) {
+  const double* p = buf;
+  for (int k = 0; k < 3; ++k) {
+    c_[3 * i + k] = *p++;
+    impulse_part_[3 * i + k] = *p++;
+    next_force_[3 * i + k] = *p++;
+    u_[3 * i + k] = *p++;
+    f_gas_[3 * i + k] = *p++;
+  }
+  a_[i] = *p++;
+  gain_[i] = *p++;
+  gain_mass_[i] = *p++;
+  beta_[i] = *p++;
+}
+
+}  // namespace pcdd
