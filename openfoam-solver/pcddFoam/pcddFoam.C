@@ -38,6 +38,7 @@ Description
 #include "pcdd/foam/resumed_record.hpp"
 #include "pcdd/errors.hpp"
 #include "pcdd/coupling/yield_when_idle.hpp"
+#include "pcdd/coupling/singleton_mpi_startup.hpp"
 #include "pcdd/coupling/mpi_idle_wait.hpp"
 #include "pcdd/foam/keep_heap.hpp"
 
@@ -50,6 +51,9 @@ int main(int argc, char *argv[])
     // Before MPI_Init (argList with -parallel, or the in-process DEM source): ranks that wait
     // for the coupled DEM (or for the master, which talks to it) yield their core.
     pcdd::coupling::default_mpi_yield_when_idle();
+    // Started without mpirun (the in-process DEM initialises MPI as a singleton): MPI_Init
+    // without orted and UCX.
+    pcdd::coupling::default_singleton_mpi_startup();
 
     argList::addNote
     (
