@@ -96,44 +96,66 @@ void DragHalfSteps::both_halves(std::size_t first, std::size_t last, const doubl
                    impulse_part_.data(), next_force_.data(), v, f);
 }
 
+namespace {
+
+// The passes of the step that closes a coupling step and of a run's setup (restrict-qualified
+// as both_halves_pass).
+void left_half_pass(std::size_t first, std::size_t last, double h, const double* __restrict c,
+                    const double* __restrict a, const double* __restrict g,
+                    const double* __restrict m, double* __restrict part,
+                    double* __restrict next, double* __restrict v, double* __restrict f) {
+  for (std::size_t i = first; i < last; ++i) {
+    const double ai = a[i], gi = g[i], mi = m[i];
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = f[j];
+      const double dv = c[j] - ai * v[j] + gi * f_raw;
+      part[j] += mi * dv - h * f_raw;
+      v[j] += dv;
+      f[j] = 0.0;
+      next[j] = f_raw;
+    }
+  }
+}
+
+// From v and F_raw (`f_raw`), the right half's force m Δv / h into `f_right` (which may be
+// f_raw itself: each value is read before it is written).
+void right_half_pass(std::size_t first, std::size_t last, double h, const double* c,
+                     const double* __restrict a, const double* __restrict g,
+                     const double* __restrict m, double* __restrict part,
+                     const double* __restrict v, const double* f_raw_in, double* f_right) {
+  const double inv_h = 1.0 / h;
+  for (std::size_t i = first; i < last; ++i) {
+    const double ai = a[i], gi = g[i], mi = m[i], m_over_h = mi * inv_h;
+    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
+      const double f_raw = f_raw_in[j];
+      const double dv = c[j] - ai * v[j] + gi * f_raw;
+      part[j] += mi * dv - h * f_raw;
+      f_right[j] = m_over_h * dv;
+    }
+  }
+}
+
+}  // namespace
+
 void DragHalfSteps::left_half(std::size_t first, std::size_t last, const double* mass,
                               double* v, double* f) {
   refresh_gains(first, last, mass);
-  for (std::size_t i = first; i < last; ++i)
-    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
-      const double f_raw = f[j];
-      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
-      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
-      v[j] += dv;
-      f[j] = 0.0;
-      next_force_[j] = f_raw;
-    }
+  left_half_pass(first, last, h_, c_.data(), a_.data(), gain_.data(), mass, impulse_part_.data(),
+                 next_force_.data(), v, f);
 }
 
 void DragHalfSteps::right_half_after_left(std::size_t first, std::size_t last,
                                           const double* mass, const double* v) {
   refresh_gains(first, last, mass);
-  const double inv_h = 1.0 / h_;
-  for (std::size_t i = first; i < last; ++i)
-    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
-      const double f_raw = next_force_[j];
-      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
-      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
-      next_force_[j] = mass[i] * inv_h * dv;
-    }
+  right_half_pass(first, last, h_, c_.data(), a_.data(), gain_.data(), mass,
+                  impulse_part_.data(), v, next_force_.data(), next_force_.data());
 }
 
 void DragHalfSteps::right_half(std::size_t first, std::size_t last, const double* mass,
                                const double* v, double* f) {
   refresh_gains(first, last, mass);
-  const double inv_h = 1.0 / h_;
-  for (std::size_t i = first; i < last; ++i)
-    for (std::size_t j = 3 * i; j < 3 * i + 3; ++j) {
-      const double f_raw = f[j];
-      const double dv = c_[j] - a_[i] * v[j] + gain_[i] * f_raw;
-      impulse_part_[j] += mass[i] * dv - h_ * f_raw;
-      f[j] = mass[i] * inv_h * dv;
-    }
+  right_half_pass(first, last, h_, c_.data(), a_.data(), gain_.data(), mass,
+                  impulse_part_.data(), v, f, f);
 }
 
 void DragHalfSteps::copy(std::size_t from, std::size_t to) {

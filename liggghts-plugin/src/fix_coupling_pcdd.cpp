@@ -377,32 +377,37 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
 }
 
 void FixCouplingPcdd::exchange_state() {
-  const int nlocal = atom->nlocal;
-  const int* mask = atom->mask;
   const double* eps = use_kernel_porosity_ ? porosity_values() : nullptr;
   // Collective check (a rank without particles may have no per-atom vector at all).
   int missing = use_kernel_porosity_ && !eps && atom->nlocal > 0, any_missing = 0;
   MPI_Allreduce(&missing, &any_missing, 1, MPI_INT, MPI_MAX, world);
   if (any_missing) fail("keyword 'porosity': the fix has no per-atom values yet");
-  // This rank's particles of the group, in local order (into the kept buffers).
+  // This rank's particles of the group, in local order (into the kept buffers, sized once and
+  // filled in place: no per-value push_back).
   std::vector<int>& local = local_;
   coupling::ParticleState& s = state_;
   local.clear();
-  s.id.clear();
-  s.position.clear();
-  s.velocity.clear();
-  s.diameter.clear();
-  s.porosity.clear();
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    local.push_back(i);
-    s.id.push_back(atom->tag[i]);
+  for_group_ranges([&](int first, int last) {
+    for (int i = first; i < last; ++i) local.push_back(i);
+  });
+  const std::size_t n = local.size();
+  s.id.resize(n);
+  s.position.resize(3 * n);
+  s.velocity.resize(3 * n);
+  s.diameter.resize(n);
+  s.porosity.resize(n);
+  double** x = atom->x;
+  double** v = atom->v;
+  const double* radius = atom->radius;
+  for (std::size_t j = 0; j < n; ++j) {
+    const int i = local[j];
+    s.id[j] = atom->tag[i];
     for (int k = 0; k < 3; ++k) {
-      s.position.push_back(atom->x[i][k]);
-      s.velocity.push_back(atom->v[i][k]);  // v_j (after a left half too: it sets v)
+      s.position[3 * j + k] = x[i][k];
+      s.velocity[3 * j + k] = v[i][k];  // v_j (after a left half too: it sets v)
     }
-    s.diameter.push_back(2.0 * atom->radius[i]);
-    s.porosity.push_back(eps ? eps[i] : 1.0);
+    s.diameter[j] = 2.0 * radius[i];
+    s.porosity[j] = eps ? eps[i] : 1.0;
   }
   coupling::FluidAtParticles& fl = fluid_;
   const std::string why = collective([&] {
@@ -433,20 +438,24 @@ void FixCouplingPcdd::send_momentum() {
   const int* mask = atom->mask;
   coupling::ExchangedMomentum& m = momentum_;
   std::vector<int>& source = momentum_source_;
-  m.id.clear();
-  m.impulse.clear();
-  source.clear();
+  std::size_t n = 0;
+  for (int i = 0; i < nlocal; ++i) n += (mask[i] & groupbit) && data_[i][kHasData] != 0.0;
+  m.id.resize(n);
+  m.impulse.resize(3 * n);
+  source.resize(n);
+  std::size_t j = 0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
-    m.id.push_back(atom->tag[i]);
-    for (int k = 0; k < 3; ++k) m.impulse.push_back(drag_.impulse(i, k, halves_done_));
-    source.push_back(static_cast<int>(data_[i][kSourceRank]));
+    m.id[j] = atom->tag[i];
+    for (int k = 0; k < 3; ++k) m.impulse[3 * j + k] = drag_.impulse(i, k, halves_done_);
+    source[j] = static_cast<int>(data_[i][kSourceRank]);
+    ++j;
   }
   m.id.insert(m.id.end(), removed_tags_.begin(), removed_tags_.end());
   m.impulse.insert(m.impulse.end(), removed_impulse_.begin(), removed_impulse_.end());
   source.insert(source.end(), removed_source_.begin(), removed_source_.end());
   // The run's total (f_cpl[1..3]): this step's impulses, of the particles here and removed.
-  for (std::size_t j = 0; j < m.impulse.size(); ++j) closed_impulse_[j % 3] += m.impulse[j];
+  for (std::size_t q = 0; q < m.impulse.size(); ++q) closed_impulse_[q % 3] += m.impulse[q];
   removed_tags_.clear();
   removed_impulse_.clear();
   removed_source_.clear();

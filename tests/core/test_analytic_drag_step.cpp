@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 #include "pcdd/analytic_drag_step.hpp"
@@ -69,5 +70,20 @@ TEST(AnalyticDragStep, CachedFactorGivesBitwiseTheSameStep) {
         EXPECT_EQ(std::memcmp(&a.velocity, &b.velocity, sizeof(double)), 0) << beta << " " << v;
         EXPECT_EQ(std::memcmp(&a.drag_impulse, &b.drag_impulse, sizeof(double)), 0);
       }
+  }
+}
+
+// The factor φ = (1 − e^(−x))/x, x = βΔt/m, against long double expm1 over 16 decades of x,
+// on both sides of the switch to its series at x = 1e-3: within 2 ulps everywhere.
+TEST(AnalyticDragStep, FactorIsTheExactExpressionToRoundOff) {
+  const double m = 7.6e-11, dt = 1.25e-7;
+  for (double x : {0.0, 1e-14, 3e-9, 4.3e-5, 2e-4, 9.99e-4, 1e-3, 1.001e-3, 0.03, 0.7, 5.0, 80.0}) {
+    const double beta = x * m / dt;
+    const double xr = beta * dt / m;  // the x the factor sees
+    const long double exact =
+        xr > 0 ? -std::expm1(-static_cast<long double>(xr)) / static_cast<long double>(xr) : 1.0L;
+    const double phi = pcdd::analytic_drag_factor(beta, m, dt);
+    EXPECT_NEAR(phi, static_cast<double>(exact), 2.0 * std::numeric_limits<double>::epsilon())
+        << "x = " << x;
   }
 }

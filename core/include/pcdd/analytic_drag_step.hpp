@@ -37,9 +37,12 @@ namespace pcdd {
 
 inline double analytic_drag_factor(double beta, double mass, double dt) {
   const double x = beta * dt / mass;  // Δt / τ
-  // 1 − e^(−x) and (1 − e^(−x))/x, both exact as x → 0.
-  const double one_minus_e = -std::expm1(-x);
-  return x > 1e-300 ? one_minus_e / x : 1.0;
+  // (1 − e^(−x))/x, exact as x → 0. Small x (a DEM half step against the relaxation time of a
+  // riser particle: x ≈ 4e-5) by its series, whose first omitted term x^5/720 is below 1.4e-18
+  // for x < 1e-3, i.e. under half an ulp: the same value as expm1's to round-off, without
+  // expm1's call (≈ 2 % of the DEM at a 2e-6 s coupling interval, once per particle and step).
+  if (x < 1e-3) return 1.0 - x * (1.0 / 2 - x * (1.0 / 6 - x * (1.0 / 24 - x * (1.0 / 120))));
+  return -std::expm1(-x) / x;
 }
 
 inline DragStep analytic_drag_step(double v, double u, double beta, double other_force,
