@@ -42,6 +42,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -423,9 +424,7 @@ void FixCouplingPcdd::exchange_state() {
     double f_gas[3];
     for (int k = 0; k < 3; ++k) f_gas[k] = -vp * fl.pressure_gradient[3 * j + k];
     drag_.set_gas(i, fl.beta[j], &fl.gas_velocity[3 * j], f_gas, atom->rmass[i]);
-    double* row = data_[i];
-    row[kHasData] = 1.0;
-    row[kSourceRank] = me;
+    gas_source_[i] = me;
   }
   have_interval_ = true;
   halves_done_ = 0;
@@ -439,16 +438,17 @@ void FixCouplingPcdd::send_momentum() {
   coupling::ExchangedMomentum& m = momentum_;
   std::vector<int>& source = momentum_source_;
   std::size_t n = 0;
-  for (int i = 0; i < nlocal; ++i) n += (mask[i] & groupbit) && data_[i][kHasData] != 0.0;
+  const double* from = gas_source_.data();
+  for (int i = 0; i < nlocal; ++i) n += (mask[i] & groupbit) && from[i] >= 0.0;
   m.id.resize(n);
   m.impulse.resize(3 * n);
   source.resize(n);
   std::size_t j = 0;
   for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
+    if (!(mask[i] & groupbit) || from[i] < 0.0) continue;
     m.id[j] = atom->tag[i];
     for (int k = 0; k < 3; ++k) m.impulse[3 * j + k] = drag_.impulse(i, k, halves_done_);
-    source[j] = static_cast<int>(data_[i][kSourceRank]);
+    source[j] = static_cast<int>(from[i]);
     ++j;
   }
   m.id.insert(m.id.end(), removed_tags_.begin(), removed_tags_.end());
@@ -461,7 +461,7 @@ void FixCouplingPcdd::send_momentum() {
   removed_source_.clear();
   // No gas data until the next exchange, which follows at once (the right half of this step,
   // or the setup of the next run): no half step uses the entries of drag_ in between.
-  for (int i = 0; i < nlocal; ++i) data_[i][kHasData] = 0.0;
+  std::fill(gas_source_.begin(), gas_source_.begin() + nlocal, kNoGasData);
   have_interval_ = false;
   halves_done_ = 0;
   ++coupling_steps_;
@@ -476,10 +476,10 @@ void FixCouplingPcdd::send_momentum() {
 }
 
 void FixCouplingPcdd::particle_removed(int i) {
-  if (data_[i][kHasData] == 0.0) return;
+  if (gas_source_[i] < 0.0) return;
   removed_tags_.push_back(atom->tag[i]);
   for (int k = 0; k < 3; ++k) removed_impulse_.push_back(drag_.impulse(i, k, halves_done_));
-  removed_source_.push_back(static_cast<int>(data_[i][kSourceRank]));
+  removed_source_.push_back(static_cast<int>(gas_source_[i]));
 }
 
 void FixCouplingPcdd::run_impulse(double total[3]) const {
@@ -488,7 +488,7 @@ void FixCouplingPcdd::run_impulse(double total[3]) const {
   if (!have_interval_) return;
   const int* mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i)
-    if ((mask[i] & groupbit) && data_[i][kHasData] != 0.0)
+    if ((mask[i] & groupbit) && gas_source_[i] >= 0.0)
       for (int k = 0; k < 3; ++k) total[k] += drag_.impulse(i, k, halves_done_);
   for (std::size_t j = 0; j < removed_impulse_.size(); ++j) total[j % 3] += removed_impulse_[j];
 }
@@ -506,33 +506,38 @@ double FixCouplingPcdd::compute_vector(int i) {
 void FixCouplingPcdd::grow_arrays(int nmax) {
   memory->grow(data_, nmax, kColumns, "coupling/pcdd:data");
   drag_.resize(nmax);
+  gas_source_.resize(nmax, kNoGasData);
 }
 
 void FixCouplingPcdd::copy_arrays(int i, int j, int /*delflag*/) {
   std::memcpy(data_[j], data_[i], sizeof(double) * kColumns);
   drag_.copy(i, j);
+  gas_source_[j] = gas_source_[i];
 }
 
 void FixCouplingPcdd::set_arrays(int i) {
   // A particle created during a coupling step has no gas data until the next step: no drag.
   for (int k = 0; k < kColumns; ++k) data_[i][k] = 0.0;
   drag_.clear(i);
+  gas_source_[i] = kNoGasData;
 }
 
 int FixCouplingPcdd::pack_exchange(int i, double* buf) {
   for (int k = 0; k < kColumns; ++k) buf[k] = data_[i][k];
   drag_.pack(i, buf + kColumns);
-  return kColumns + DragHalfSteps::kValuesPerParticle;
+  buf[kColumns + DragHalfSteps::kValuesPerParticle] = gas_source_[i];
+  return kExchangeValues;
 }
 
 int FixCouplingPcdd::unpack_exchange(int nlocal, double* buf) {
   for (int k = 0; k < kColumns; ++k) data_[nlocal][k] = buf[k];
   drag_.unpack(nlocal, buf + kColumns);
-  return kColumns + DragHalfSteps::kValuesPerParticle;
+  gas_source_[nlocal] = buf[kColumns + DragHalfSteps::kValuesPerParticle];
+  return kExchangeValues;
 }
 
 double FixCouplingPcdd::memory_usage() {
-  return double(atom->nmax) * (kColumns + DragHalfSteps::kValuesPerParticle) * sizeof(double);
+  return double(atom->nmax) * kExchangeValues * sizeof(double);
 }
 
 }  // namespace pcdd::liggghts

@@ -80,15 +80,16 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   // in LIGGGHTS' atom order, the impulse accumulated over it and the force of the next half
   // kick; each step is one pass over them and LIGGGHTS' v and f, and end_of_step one copy.
   // data_ holds what is read once per coupling step or run.
-  // Columns of data_ (read once per coupling step or run): whether the particle got gas data
-  // this coupling step and the rank that passed its state to the CFD side; at the last step of
-  // a run the forces F_o of its post_force (kO*), and at its end_of_step the torque (kT*),
-  // position (kX*), velocity v_j (kS*) and angular velocity (kW*), kStored = 1: the state the
-  // forces belong to. These go to restart files; kStored = 2 marks values read from one.
+  // Columns of data_ (read once per run): at the last step of a run the forces F_o of its
+  // post_force (kO*), and at its end_of_step the torque (kT*), position (kX*), velocity v_j
+  // (kS*) and angular velocity (kW*), kStored = 1: the state the forces belong to. These go to
+  // restart files; kStored = 2 marks values read from one.
   enum Column {
-    kHasData, kSourceRank,
     kOx, kOy, kOz, kTx, kTy, kTz, kXx, kXy, kXz, kSx, kSy, kSz, kWx, kWy, kWz, kStored, kColumns
   };
+  // Per-atom values pack_exchange moves: data_'s columns, drag_'s, gas_source_.
+  static constexpr int kExchangeValues = kColumns + DragHalfSteps::kValuesPerParticle + 1;
+  static constexpr double kNoGasData = -1.0;
   enum Stored { kNone = 0, kThisRun = 1, kFromFile = 2 };
   void handshake();
   // Setup of a run resumed from a restart file at the step it was written: the stored F_o and
@@ -149,6 +150,9 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
 
   double** data_ = nullptr;
   pcdd::DragHalfSteps drag_;     // per atom (nmax)
+  // Per atom (nmax): the rank that passed the particle's state to the CFD side in the open
+  // coupling step, kNoGasData if it got no gas data in it (created since, or no step open).
+  std::vector<double> gas_source_;
   bool pending_force_ = false;  // end_of_step sets f to drag_.next_force()
   // Per-step buffers, members so that their storage is reused from step to step.
   std::vector<int> local_;                         // exchange_state: local index per particle

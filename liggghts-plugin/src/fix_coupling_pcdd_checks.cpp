@@ -110,7 +110,7 @@ void FixCouplingPcdd::check_relaxation_time() {
   double tau = std::numeric_limits<double>::infinity();
   int no_drag = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || data_[i][kHasData] == 0.0) continue;
+    if (!(atom->mask[i] & groupbit) || gas_source_[i] < 0.0) continue;
     if (drag_.beta(i) > 0.0)
       tau = std::min(tau, relaxation_time_from_beta(particle_mass(i), drag_.beta(i)));
     else
