@@ -116,6 +116,17 @@ void validate(const DragInput& in) {
   require_positive("gas_viscosity", in.gas_viscosity);
 }
 
+std::size_t DragLaw::beta_many(const DragInputs& in, double* beta) const {
+  for (std::size_t i = 0; i < in.n; ++i) {
+    try {
+      beta[i] = this->beta(in.at(i));
+    } catch (const InvalidArgument&) {
+      return i;
+    }
+  }
+  return in.n;
+}
+
 double particle_reynolds(const DragInput& in) {
   return in.gas_density * in.slip * in.diameter / in.gas_viscosity;
 }

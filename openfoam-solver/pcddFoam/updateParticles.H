@@ -88,25 +88,36 @@ if (particleSource)
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.porosity.resize(n);
     gasAtParticles.beta.resize(n);
+    // The drag law's inputs of every particle, then β of all in one call (the law's
+    // vectorised form where it has one: PCDD). A particle outside the mesh (warned above) gets
+    // no gas and no drag (the gas could not receive its reaction); its cell porosity would be
+    // 0, which no drag law accepts: it is given harmless inputs and β = 0 after.
+    static std::vector<double> epsIn, slipIn, rhoIn, muIn;
+    epsIn.resize(n);
+    slipIn.resize(n);
+    rhoIn.assign(n, rhoGas.value());
+    muIn.resize(n);
     for (label i = 0; i < n; ++i)
     {
+        const bool inside = reuse ? lastGas.overlapsMesh(i) : coupling.overlapsMesh(i);
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
-        if (reuse ? !lastGas.overlapsMesh(i) : !coupling.overlapsMesh(i))
-        {
-            // Outside the mesh (warned above): no gas, no drag (the gas could not receive its
-            // reaction). Its cell porosity would be 0, which no drag law accepts.
-            betaI[i] = 0;
-            betaV[i] = Zero;
-            gasAtParticles.porosity[i] = 1;
-            gasAtParticles.beta[i] = 0;
-            continue;
-        }
-        const scalar eps =
-            drag.kernelPorosity() ? (*epsKernel)[i] : epsCellAt[i];
-        const scalar rho = rhoGas.value();
-        betaI[i] = drag.beta(i, eps, mag(uAt[i] - v), set.diameter[i], rho, rho*nuAt[i]);
+        epsIn[i] = !inside ? 1.0 : drag.kernelPorosity() ? (*epsKernel)[i] : epsCellAt[i];
+        slipIn[i] = inside ? mag(uAt[i] - v) : 0.0;
+        muIn[i] = rhoGas.value()*nuAt[i];
+    }
+    drag.betaMany
+    (
+        {std::size_t(n), epsIn.data(), slipIn.data(), set.diameter.data(), rhoIn.data(),
+         muIn.data()},
+        betaI.data()
+    );
+    for (label i = 0; i < n; ++i)
+    {
+        const bool inside = reuse ? lastGas.overlapsMesh(i) : coupling.overlapsMesh(i);
+        if (!inside) betaI[i] = 0;
+        const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
         betaV[i] = betaI[i]*v;
-        gasAtParticles.porosity[i] = eps;
+        gasAtParticles.porosity[i] = epsIn[i];
         gasAtParticles.beta[i] = betaI[i];
     }
 

@@ -105,5 +105,23 @@ scalar dragModel::beta
     return 0;
 }
 
+void dragModel::betaMany(const ::pcdd::DragInputs& in, double* beta) const
+{
+    const std::size_t bad = law_->beta_many(in, beta);
+    if (bad < in.n)
+    {
+        const ::pcdd::DragInput one = in.at(bad);
+        this->beta
+        (
+            label(bad), one.porosity, one.slip, one.diameter, one.gas_density,
+            one.gas_viscosity
+        );  // a FatalError naming the particle and the argument
+        FatalErrorInFunction
+            << "drag law " << name_ << ", particle " << label(bad)
+            << ": refused by the law's many-particle form only" << exit(FatalError);
+    }
+}
+
+
 } // End namespace pcddFoam
 } // End namespace Foam

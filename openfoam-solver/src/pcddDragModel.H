@@ -51,6 +51,11 @@ public:
         scalar mu
     ) const;
 
+    //- β [kg/s] of n particles (pcdd::DragLaw::beta_many: one pass, vectorised where the
+    //  law has a vectorised form); a bad argument is the FatalError of beta() for the first
+    //  particle that has one.
+    void betaMany(const ::pcdd::DragInputs& in, double* beta) const;
+
 private:
 
     word name_;

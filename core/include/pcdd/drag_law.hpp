@@ -31,6 +31,7 @@
 // Reynolds numbers: particle_reynolds() below is the INTERSTITIAL Re = ρ_g |w| d / μ_g.
 // Laws based on the superficial Re_s = ε Re (Wen–Yu, Di Felice, Beetstra; Koch–Hill uses
 // ε Re / 2) say so in their header.
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <string>
@@ -49,6 +50,19 @@ struct DragInput {
 // A coefficient a law declares: the name a user writes (pcddFoam: an entry of <Law>Coeffs),
 // the published value (the default, so that a law without given coefficients is the published
 // law), and the range a given value must lie in: finite and lower < value <= upper.
+// The inputs of n particles, one array of n values per field, for DragLaw::beta_many.
+struct DragInputs {
+  std::size_t n = 0;
+  const double* porosity = nullptr;
+  const double* slip = nullptr;
+  const double* diameter = nullptr;
+  const double* gas_density = nullptr;
+  const double* gas_viscosity = nullptr;
+  DragInput at(std::size_t i) const {
+    return {porosity[i], slip[i], diameter[i], gas_density[i], gas_viscosity[i]};
+  }
+};
+
 struct DragCoefficient {
   std::string name;
   double published;
@@ -66,6 +80,11 @@ class DragLaw {
   const char* name() const { return name_.c_str(); }
   // β [kg/s]; validates the input (InvalidArgument naming the field).
   virtual double beta(const DragInput& in) const = 0;
+  // β of n particles into beta[0, n) (a solver's particles of one gas step): the values of
+  // beta() per particle, to round-off for a law with a vectorised form of its own (PCDD).
+  // Returns n, or the index of the first particle whose input is bad, beta then being
+  // unspecified (beta() on that particle's input throws the error naming the field).
+  virtual std::size_t beta_many(const DragInputs& in, double* beta) const;
   // The values in use of every coefficient the law declares.
   const DragCoefficients& coefficients() const { return coefficients_; }
 

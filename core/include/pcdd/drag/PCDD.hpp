@@ -20,6 +20,9 @@ class PCDD final : public DragLaw {
   explicit PCDD(const DragCoefficients& given = {})
       : DragLaw("PCDD", declared_coefficients(), given) {}
   double beta(const DragInput& in) const override;
+  // On Google Highway's widest vectors (core/src/pcdd_beta_lanes.cpp): the two powers as
+  // exp(y ln x) of Highway's Exp and Log (1 ulp each), so β agrees with beta() to a few ulps.
+  std::size_t beta_many(const DragInputs& in, double* beta) const override;
 };
 
 }  // namespace pcdd::drag
