@@ -16,6 +16,8 @@ void check_length(const char* message, const char* array, std::size_t got, std::
                         " particles (expected " + std::to_string(n * per_particle) + ")");
 }
 
+}  // namespace
+
 // Every array has the length its particle count implies (checked on encoding and decoding).
 void check_lengths(const ParticleState& s) {
   const std::size_t n = s.size();
@@ -35,6 +37,8 @@ void check_lengths(const FluidAtParticles& f) {
 void check_lengths(const ExchangedMomentum& m) {
   check_length("momentum message", "impulse", m.impulse.size(), m.size(), 3);
 }
+
+namespace {
 
 constexpr std::size_t kI64 = sizeof(std::int64_t), kF64 = sizeof(double);
 

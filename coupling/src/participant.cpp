@@ -55,8 +55,19 @@ int Participant::dem_steps_per_coupling() const {
 
 void Participant::send(const ParticleState& s) {
   require(State::coupled, "send(ParticleState)");
-  encode(s, encoded_);
-  transport_->send(MessageType::particles, encoded_);
+  // encode(ParticleState)'s bytes handed to the transport in pieces (gather I/O on a socket):
+  // the arrays are not copied into a message buffer first (≈ 590 kB per coupling step on the
+  // riser).
+  check_lengths(s);
+  const std::size_t n = s.size();
+  const std::uint64_t counts[5] = {n, 3 * n, 3 * n, n, n};
+  const ConstBytes parts[10] = {
+      {&counts[0], sizeof(std::uint64_t)}, {s.id.data(), n * sizeof(std::int64_t)},
+      {&counts[1], sizeof(std::uint64_t)}, {s.position.data(), 3 * n * sizeof(double)},
+      {&counts[2], sizeof(std::uint64_t)}, {s.velocity.data(), 3 * n * sizeof(double)},
+      {&counts[3], sizeof(std::uint64_t)}, {s.diameter.data(), n * sizeof(double)},
+      {&counts[4], sizeof(std::uint64_t)}, {s.porosity.data(), n * sizeof(double)}};
+  transport_->send_parts(MessageType::particles, parts, 10);
 }
 void Participant::send(const FluidAtParticles& f) {
   require(State::coupled, "send(FluidAtParticles)");
@@ -65,8 +76,14 @@ void Participant::send(const FluidAtParticles& f) {
 }
 void Participant::send(const ExchangedMomentum& m) {
   require(State::coupled, "send(ExchangedMomentum)");
-  encode(m, encoded_);
-  transport_->send(MessageType::momentum, encoded_);
+  // encode(ExchangedMomentum)'s bytes in pieces, as send(ParticleState).
+  check_lengths(m);
+  const std::size_t n = m.size();
+  const std::uint64_t counts[2] = {n, 3 * n};
+  const ConstBytes parts[4] = {
+      {&counts[0], sizeof(std::uint64_t)}, {m.id.data(), n * sizeof(std::int64_t)},
+      {&counts[1], sizeof(std::uint64_t)}, {m.impulse.data(), 3 * n * sizeof(double)}};
+  transport_->send_parts(MessageType::momentum, parts, 4);
 }
 void Participant::send(const FluidAtParticlesView& f) {
   require(State::coupled, "send(FluidAtParticles)");

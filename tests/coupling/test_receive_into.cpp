@@ -271,6 +271,41 @@ TEST(ReceiveInto, ParticipantRoundTripInProcess) {
   run_receive_into(std::move(a), std::move(b));
 }
 
+// send(ParticleState) and send(ExchangedMomentum) hand the arrays to the transport in pieces
+// (no message buffer): a state whose arrays disagree with its count is refused before any
+// byte goes out, naming the array, and the connection carries the next message unharmed.
+TEST(ReceiveInto, AMessageWithAnArrayOfTheWrongLengthIsRefusedBeforeSending) {
+  auto [a, b] = make_in_process_pair(10.0);
+  Participant dem(dem_settings(), std::move(a));
+  Participant cfd(cfd_settings(), std::move(b));
+  std::thread gas([&] {
+    cfd.handshake();
+    ParticleState s;
+    cfd.receive(s);
+    expect_same(s, state(5, 1));
+    ExchangedMomentum m;
+    cfd.receive(m);
+    expect_same(m, momentum(state(5, 1)));
+    cfd.finalize();
+  });
+  dem.handshake();
+  ParticleState bad = state(5, 1);
+  bad.velocity.pop_back();
+  try {
+    dem.send(bad);
+    ADD_FAILURE() << "a state with 14 velocity values for 5 particles was sent";
+  } catch (const ProtocolError& e) {
+    EXPECT_NE(std::string(e.what()).find("'velocity'"), std::string::npos) << e.what();
+  }
+  ExchangedMomentum bad_m = momentum(state(5, 1));
+  bad_m.impulse.push_back(0.0);
+  EXPECT_THROW(dem.send(bad_m), ProtocolError);
+  dem.send(state(5, 1));
+  dem.send(momentum(state(5, 1)));
+  dem.finalize();
+  gas.join();
+}
+
 TEST(ReceiveInto, ParticipantRoundTripOverTcp) {
   SocketListener listener("tcp:127.0.0.1:0");
   auto [client, server] = connect_pair(listener);

@@ -80,6 +80,11 @@ struct FluidAtParticlesView {
 // many particles as the last allocates nothing (a fresh vector per message and per array
 // cost most of the coupled run's page faults). On a throw the contents of `out` are
 // unspecified. The by-value forms return the same values.
+// Every array has the length the particle count implies, else ProtocolError naming the
+// array (what encode and decode check; for a caller that sends the arrays in pieces).
+void check_lengths(const ParticleState& s);
+void check_lengths(const FluidAtParticles& f);
+void check_lengths(const ExchangedMomentum& m);
 void encode(const ParticleState& s, std::vector<std::uint8_t>& out);
 void encode(const FluidAtParticles& f, std::vector<std::uint8_t>& out);
 void encode(const ExchangedMomentum& m, std::vector<std::uint8_t>& out);
