@@ -41,6 +41,51 @@ void DragHalfSteps::set_gas(std::size_t i, double beta, const double* u, const d
   compute_gain(i, m);
 }
 
+void DragHalfSteps::set_gas(std::size_t first, std::size_t count, const double* beta,
+                            const double* u, const double* f_gas, const double* mass) {
+  const double h = h_;
+  {
+    double* __restrict b = beta_.data() + first;
+    double* __restrict gm = gain_mass_.data() + first;
+    double* __restrict g = gain_.data() + first;
+    double* __restrict a = a_.data() + first;
+    const double* __restrict m = mass + first;
+    const double* __restrict bin = beta;
+    for (std::size_t j = 0; j < count; ++j) {
+      // analytic_drag_factor's series branch for every particle (x < 1e-3 for all but the
+      // stiffest); the others are redone below with its exact branch.
+      const double x = bin[j] * h / m[j];
+      const double phi = 1.0 - x * (1.0 / 2 - x * (1.0 / 6 - x * (1.0 / 24 - x * (1.0 / 120))));
+      b[j] = bin[j];
+      gm[j] = m[j];
+      g[j] = phi * h / m[j];
+      a[j] = g[j] * bin[j];
+    }
+  }
+  for (std::size_t j = 0; j < count; ++j)
+    if (!(beta[j] * h / mass[first + j] < 1e-3)) {
+      gain_[first + j] = analytic_drag_factor(beta[j], mass[first + j], h) * h / mass[first + j];
+      a_[first + j] = gain_[first + j] * beta[j];
+    }
+  {
+    double* __restrict uu = u_.data() + 3 * first;
+    double* __restrict fg = f_gas_.data() + 3 * first;
+    double* __restrict c = c_.data() + 3 * first;
+    double* __restrict part = impulse_part_.data() + 3 * first;
+    const double* __restrict g = gain_.data() + first;
+    const double* __restrict b = beta_.data() + first;
+    const double* __restrict uin = u;
+    const double* __restrict fin = f_gas;
+    for (std::size_t j = 0; j < count; ++j)
+      for (std::size_t k = 3 * j; k < 3 * j + 3; ++k) {
+        uu[k] = uin[k];
+        fg[k] = fin[k];
+        c[k] = g[j] * (b[j] * uin[k] + fin[k]);
+        part[k] = 0.0;
+      }
+  }
+}
+
 void DragHalfSteps::clear(std::size_t i) {
   beta_[i] = 0.0;
   gain_mass_[i] = 0.0;  // gain computed at the next pass, for the mass the particle has then

@@ -417,15 +417,23 @@ void FixCouplingPcdd::exchange_state() {
   });
   if (!why.empty()) fail(why);
   const double me = comm->me;
-  for (std::size_t j = 0; j < local.size(); ++j) {
-    const int i = local[j];
-    const double d = 2.0 * atom->radius[i];
+  // f_gas = −V_p ∇p of every particle, then the gas data of all at once where the particles
+  // are the local atoms 0..n-1 (group all: the usual case), else one by one.
+  std::vector<double>& f_gas = f_gas_;
+  f_gas.resize(3 * n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double d = 2.0 * radius[local[j]];
     const double vp = kPi * d * d * d / 6.0;
-    double f_gas[3];
-    for (int k = 0; k < 3; ++k) f_gas[k] = -vp * fl.pressure_gradient[3 * j + k];
-    drag_.set_gas(i, fl.beta[j], &fl.gas_velocity[3 * j], f_gas, atom->rmass[i]);
-    gas_source_[i] = me;
+    for (int k = 0; k < 3; ++k) f_gas[3 * j + k] = -vp * fl.pressure_gradient[3 * j + k];
   }
+  if (n > 0 && local[n - 1] == static_cast<int>(n - 1)) {
+    drag_.set_gas(0, n, fl.beta.data(), fl.gas_velocity.data(), f_gas.data(), atom->rmass);
+  } else {
+    for (std::size_t j = 0; j < n; ++j)
+      drag_.set_gas(local[j], fl.beta[j], &fl.gas_velocity[3 * j], &f_gas[3 * j],
+                    atom->rmass[local[j]]);
+  }
+  for (std::size_t j = 0; j < n; ++j) gas_source_[local[j]] = me;
   have_interval_ = true;
   halves_done_ = 0;
   if (!relaxation_checked_) check_relaxation_time();

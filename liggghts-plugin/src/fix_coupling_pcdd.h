@@ -158,6 +158,7 @@ class FixCouplingPcdd : public LAMMPS_NS::Fix {
   std::vector<int> local_;                         // exchange_state: local index per particle
   coupling::ParticleState state_;                  // the state sent to the CFD side
   coupling::FluidAtParticles fluid_;               // its reply
+  std::vector<double> f_gas_;                      // −V_p ∇p of each particle of the reply
   coupling::ExchangedMomentum momentum_;           // send_momentum: the step's impulses
   std::vector<int> momentum_source_;               // and the rank that sent each state
   std::vector<std::int64_t> removed_tags_;  // particles deleted during the open coupling step,

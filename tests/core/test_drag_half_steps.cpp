@@ -154,6 +154,36 @@ TEST(DragHalfSteps, AChangedMassGetsItsOwnGain) {
   }
 }
 
+TEST(DragHalfSteps, GasDataOfManyParticlesAtOnceAreThoseSetOneByOne) {
+  // Five particles from entry 2 on, one of them stiff (Δt/(2τ) = 0.02: the exact branch of the
+  // analytic factor), the others as the riser's; the entries before are left alone.
+  constexpr int n = 7, first = 2, count = 5;
+  const double mass[n] = {kMass, kMass, kMass, 2 * kMass, kMass, 0.5 * kMass, kMass};
+  const double beta[count] = {kBeta, 0.0, 0.02 * kMass / kH, 3 * kBeta, 0.5 * kBeta};
+  double u[3 * count], f_gas[3 * count];
+  for (int j = 0; j < 3 * count; ++j) {
+    u[j] = kU[j % 3] * (1.0 + 0.1 * j);
+    f_gas[j] = kFGas[j % 3] + 1e-12 * j;
+  }
+  DragHalfSteps many = riser_particles(n), one = riser_particles(n);
+  many.set_gas(first, count, beta, u, f_gas, mass);
+  for (int j = 0; j < count; ++j)
+    one.set_gas(first + j, beta[j], &u[3 * j], &f_gas[3 * j], mass[first + j]);
+  double vm[3 * n], fm[3 * n], vo[3 * n], fo[3 * n];
+  for (int j = 0; j < 3 * n; ++j) {
+    vm[j] = vo[j] = 0.2 - 0.03 * j;
+    fm[j] = fo[j] = kFRaw[j % 3];
+  }
+  many.both_halves(0, n, mass, vm, fm);
+  one.both_halves(0, n, mass, vo, fo);
+  for (int j = 0; j < 3 * n; ++j) {
+    EXPECT_EQ(vm[j], vo[j]) << j;
+    EXPECT_EQ(many.next_force()[j], one.next_force()[j]) << j;
+    EXPECT_EQ(many.impulse(j / 3, j % 3, 2), one.impulse(j / 3, j % 3, 2)) << j;
+  }
+  EXPECT_EQ(many.beta(first + 2), beta[2]);
+}
+
 TEST(DragHalfSteps, EntriesMoveWithTheirParticlesAndRangesLeaveTheOthers) {
   DragHalfSteps a = riser_particles(3), b = riser_particles(3);
   // Entry 2 of b holds entry 0 of a (copy), entry 1 goes through pack/unpack into b's 0.

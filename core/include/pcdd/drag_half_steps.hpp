@@ -45,6 +45,11 @@ class DragHalfSteps {
   // Gas data of particle i for the coupling step (β ≥ 0 [kg/s], u [m/s], f_gas = −V_p ∇p [N])
   // and its mass m [kg]; its impulse starts again at 0.
   void set_gas(std::size_t i, double beta, const double* u, const double* f_gas, double m);
+  // The same for the `count` particles first, first + 1, ...: beta, u and f_gas hold their
+  // values from index 0 (u and f_gas 3 per particle), mass is indexed by particle. One
+  // vectorised pass (the DEM's coupling step; per particle the values of set_gas).
+  void set_gas(std::size_t first, std::size_t count, const double* beta, const double* u,
+               const double* f_gas, const double* mass);
   // No gas data (a particle created inside a coupling step): free motion under F_raw, no
   // impulse, until the next set_gas. The gain is computed at the next pass (mass unknown here).
   void clear(std::size_t i);
