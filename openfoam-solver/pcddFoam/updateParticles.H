@@ -90,8 +90,8 @@ if (particleSource)
     gasAtParticles.beta.resize(n);
     // The drag law's inputs of every particle, then β of all in one call (the law's
     // vectorised form where it has one: PCDD). A particle outside the mesh (warned above) gets
-    // no gas and no drag (the gas could not receive its reaction); its cell porosity would be
-    // 0, which no drag law accepts: it is given harmless inputs and β = 0 after.
+    // no gas and no drag (the gas could not receive its reaction); its cell porosity and ν
+    // would be 0, which no drag law accepts: it is given harmless inputs and β = 0 after.
     static std::vector<double> epsIn, slipIn, rhoIn, muIn;
     epsIn.resize(n);
     slipIn.resize(n);
@@ -103,7 +103,7 @@ if (particleSource)
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
         epsIn[i] = !inside ? 1.0 : drag.kernelPorosity() ? (*epsKernel)[i] : epsCellAt[i];
         slipIn[i] = inside ? mag(uAt[i] - v) : 0.0;
-        muIn[i] = rhoGas.value()*nuAt[i];
+        muIn[i] = inside ? rhoGas.value()*nuAt[i] : 1.0;  // outside: no ν there (0)
     }
     drag.betaMany
     (
