@@ -1,14 +1,18 @@
 // The rest of a gas step, once the particles' impulses over it are known (after
 // reportParticles.H; with the in-process DEM, called when its n DEM steps are done): what the
 // particles actually received (a coupled DEM), the deficit F_i Δt − I_i, deposited with this
-// step's weights, is returned to the gas in the next step; the momentum record.
+// step's weights, is returned to the gas in the next step; the momentum record. Run by
+// pcddFoam.C's exchangeStep for the step of time exchangeTime (its log flag exchangeLogged): at
+// the step's end, or (concurrent scheme) deferred into the next step until it has sent the DEM
+// its gas data, from the impulses copied at the step's end (exchangeImpulses).
 if (particleSource)
 {
     const label n = coupling.nParticles();
     const List<vector>& Fi = stepDrag;
     const vector& gasLoss = stepGasLoss;
     const vector& correctionReturned = stepCorrectionReturned;
-    const std::vector<pcdd::foam::Vec3>* received = particleSource->impulse_received();
+    const std::vector<pcdd::foam::Vec3>* received =
+        exchangeImpulses ? exchangeImpulses : particleSource->impulse_received();
     if (received)
     {
         if (received->size() != std::size_t(n))
@@ -36,7 +40,7 @@ if (particleSource)
         cumulativeGasLoss += gasLoss;
         cumulativeParticleImpulse += particleImpulse;
         const vector difference = cumulativeGasLoss - cumulativeParticleImpulse;
-        if (logStep)
+        if (exchangeLogged)
         Info<< "pcddFoam: momentum exchange: gas lost " << gasLoss
             << " N s, particles received " << particleImpulse
             << " N s; cumulative difference " << difference
@@ -44,7 +48,7 @@ if (particleSource)
         if (momentumFile)
         {
             OFstream& os = momentumFile();
-            os  << runTime.value();
+            os  << exchangeTime;
             for (const vector& v :
                 {gasLoss, particleImpulse, correctionReturned, cumulativeGasLoss,
                  cumulativeParticleImpulse, difference, pending})

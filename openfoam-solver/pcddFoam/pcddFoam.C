@@ -75,6 +75,27 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
+    // The end of a gas step once the particles' impulses are known (exchangeParticles.H): the
+    // deficit deposit and the momentum record of the step of time exchangeTime. With the
+    // concurrent scheme it is deferred into the next step (exchangePending), which runs it
+    // right after it has sent the DEM its gas data (updateParticles.H): the DEM, which sent its
+    // impulses and then at once its new state, then waits only for the reply. It needs only
+    // that step's drag, weights and impulses, and runs before the next step maps its
+    // particles; a write time and the last step are never deferred (the fields written and
+    // the records of a finished run are complete).
+    scalar exchangeTime = 0;
+    bool exchangeLogged = false;
+    bool exchangePending = false;
+    const std::vector<pcdd::foam::Vec3>* exchangeImpulses = nullptr;  // null: the source's
+    std::vector<pcdd::foam::Vec3> deferredImpulses;  // the deferred step's (the next state
+                                                     // may reorder the source's)
+    const auto exchangeStep = [&]()
+    {
+        #include "exchangeParticles.H"
+        exchangePending = false;
+        exchangeImpulses = nullptr;
+    };
+
     // One gas step in two parts: up to the gas data at the particles, and the rest once the
     // particles' impulses are known. The time loop below runs them back to back; with the
     // in-process DEM, its fix coupling/pcdd calls them (runInProcess.H).
@@ -117,7 +138,22 @@ int main(int argc, char *argv[])
     };
     const auto finishStep = [&]()
     {
-        #include "exchangeParticles.H"
+        exchangeTime = runTime.value();
+        exchangeLogged = logStep;
+        const bool lastStep =
+            runTime.value() + 0.5*runTime.deltaTValue() > runTime.endTime().value();
+        const std::vector<pcdd::foam::Vec3>* received =
+            particleSource ? particleSource->impulse_received() : nullptr;
+        if (concurrentScheme && received && !runTime.writeTime() && !lastStep)
+        {
+            deferredImpulses = *received;
+            exchangeImpulses = &deferredImpulses;
+            exchangePending = true;
+        }
+        else
+        {
+            exchangeStep();
+        }
 
         runTime.write();
 
@@ -154,6 +190,10 @@ int main(int argc, char *argv[])
             gasStep();
             finishStep();
         }
+    }
+    if (exchangePending)
+    {
+        exchangeStep();  // a run stopped before its last step (never deferred)
     }
     particleSources->finish();
     if (concurrentScheme)

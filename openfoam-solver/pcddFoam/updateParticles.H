@@ -41,6 +41,7 @@ if (particleSource)
     }
     if (!reuse)
     {
+        if (exchangePending) exchangeStep();  // the last step's, with its weights
         mapParticles();
     }
 
@@ -128,6 +129,9 @@ if (particleSource)
     }
     if (reuse)
     {
+        // The DEM has its data: the last step's deficit (its weights are still the
+        // coupling's), then this step's particles.
+        if (exchangePending) exchangeStep();
         mapParticles();
     }
 
