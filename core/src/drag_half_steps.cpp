@@ -52,10 +52,10 @@ void DragHalfSteps::set_gas(std::size_t first, std::size_t count, const double* 
     const double* __restrict m = mass + first;
     const double* __restrict bin = beta;
     for (std::size_t j = 0; j < count; ++j) {
-      // analytic_drag_factor's series branch for every particle (x < 1e-3 for all but the
-      // stiffest); the others are redone below with its exact branch.
+      // analytic_drag_factor's series branch for every particle (x below its limit for all
+      // but the stiffest); the others are redone below with the factor itself.
       const double x = bin[j] * h / m[j];
-      const double phi = 1.0 - x * (1.0 / 2 - x * (1.0 / 6 - x * (1.0 / 24 - x * (1.0 / 120))));
+      const double phi = analytic_drag_factor_series(x);
       b[j] = bin[j];
       gm[j] = m[j];
       g[j] = phi * h / m[j];
@@ -63,7 +63,7 @@ void DragHalfSteps::set_gas(std::size_t first, std::size_t count, const double* 
     }
   }
   for (std::size_t j = 0; j < count; ++j)
-    if (!(beta[j] * h / mass[first + j] < 1e-3)) {
+    if (!(beta[j] * h / mass[first + j] < kDragFactorSeriesLimit)) {
       gain_[first + j] = analytic_drag_factor(beta[j], mass[first + j], h) * h / mass[first + j];
       a_[first + j] = gain_[first + j] * beta[j];
     }

@@ -35,13 +35,20 @@ inline DragStep analytic_drag_step(double v, double u, double beta, double other
 
 namespace pcdd {
 
+// (1 − e^(−x))/x for small x by its series: the first omitted term x^5/720 is below 1.4e-18
+// for x < kDragFactorSeriesLimit, under half an ulp, so it is expm1's value to round-off
+// without expm1's call (a DEM half step against a riser particle's relaxation time: x ≈ 4e-5;
+// the call was ≈ 2 % of the DEM at a 2e-6 s coupling interval, once per particle and step).
+// Branch-free, for loops that take it for every particle and redo the few larger x.
+constexpr double kDragFactorSeriesLimit = 1e-3;
+inline double analytic_drag_factor_series(double x) {
+  return 1.0 - x * (1.0 / 2 - x * (1.0 / 6 - x * (1.0 / 24 - x * (1.0 / 120))));
+}
+
 inline double analytic_drag_factor(double beta, double mass, double dt) {
   const double x = beta * dt / mass;  // Δt / τ
-  // (1 − e^(−x))/x, exact as x → 0. Small x (a DEM half step against the relaxation time of a
-  // riser particle: x ≈ 4e-5) by its series, whose first omitted term x^5/720 is below 1.4e-18
-  // for x < 1e-3, i.e. under half an ulp: the same value as expm1's to round-off, without
-  // expm1's call (≈ 2 % of the DEM at a 2e-6 s coupling interval, once per particle and step).
-  if (x < 1e-3) return 1.0 - x * (1.0 / 2 - x * (1.0 / 6 - x * (1.0 / 24 - x * (1.0 / 120))));
+  // (1 − e^(−x))/x, exact as x → 0.
+  if (x < kDragFactorSeriesLimit) return analytic_drag_factor_series(x);
   return -std::expm1(-x) / x;
 }
 
