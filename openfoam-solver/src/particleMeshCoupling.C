@@ -415,7 +415,7 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
     solidReady_ = false;
     if (quasi2D_ && grid_ && gridAscending_)
     {
-        updateGrid2D(particles, local);
+        updateGrid2D(particles, local, true);
     }
     else
     {
@@ -440,7 +440,8 @@ void particleMeshCoupling::update(const ::pcdd::foam::ParticleSet& particles)
 void particleMeshCoupling::updateGrid2D
 (
     const ::pcdd::foam::ParticleSet& particles,
-    const bool local
+    const bool local,
+    const bool faceBatch
 )
 {
     // The quasi-2D grid (the riser): the numbers of updateGeneral's grid path, in one lean
@@ -451,8 +452,14 @@ void particleMeshCoupling::updateGrid2D
     // where gridCellHolding's guess is off, whose fallback gave the same weight 1 = a/a).
     // The CSR entries are written through pointers into storage kept across steps.
     // Serial (local): each particle's weights are normalised as soon as its cells are done,
-    // and its solid volume deposited for porosity() (the numbers, and each cell's order of
-    // sums, of porosity()'s own pass, which then only converts).
+    // and the solid volumes deposited for porosity() after the loop, particle by particle (the
+    // numbers, and each cell's order of sums, of porosity()'s own pass, which then only
+    // converts).
+    // A particle that crosses one grid line only (most of the others: 88 % on the riser) gets
+    // its two areas after the loop, all such particles at once on vector lanes
+    // (pcdd::disc_half_plane_areas: the area on the line's low side; the other is π r² minus
+    // it). If one of them is not positive (a sliver: the line within rounding of the disc's
+    // edge, which the general path drops), the whole update is redone without the batch.
     const label n = nParticles_;
     const scalar* const ex = edges_[0].data();
     const scalar* const ey = edges_[1].data();
@@ -513,6 +520,10 @@ void particleMeshCoupling::updateGrid2D
         cp = cell_.begin();
         wp = weight_.begin();
     };
+    faceEntry_.clear();
+    faceParticle_.clear();
+    faceLine_.clear();
+    faceRadius_.clear();
     for (label i = 0; i < n; ++i)
     {
         start[i] = e;
@@ -531,17 +542,10 @@ void particleMeshCoupling::updateGrid2D
             if (ex[sx] <= lox && hix <= ex[sx + 1] && ey[sy] <= loy && hiy <= ey[sy + 1])
             {
                 room(1);
-                const label c = slotCell[sy*nx + sx];
-                cp[e] = c;
+                cp[e] = slotCell[sy*nx + sx];
                 wp[e] = 1.0;
                 ++e;
                 total[i] = 1.0;
-                if (local)
-                {
-                    const scalar Vp = particleVolume(d);
-                    solidc[c] += 1.0*Vp;
-                    solidVolumeParticles_ += Vp;
-                }
                 continue;
             }
         }
@@ -560,18 +564,46 @@ void particleMeshCoupling::updateGrid2D
             {
                 // Inside one cell after all (the guess was off): weight exactly 1 (a/a).
                 room(1);
-                const label c = slotCell[(by - 1)*nx + bx - 1];
-                cp[e] = c;
+                cp[e] = slotCell[(by - 1)*nx + bx - 1];
                 wp[e] = 1.0;
                 ++e;
                 total[i] = 1.0;
-                if (local)
-                {
-                    const scalar Vp = particleVolume(d);
-                    solidc[c] += 1.0*Vp;
-                    solidVolumeParticles_ += Vp;
-                }
                 continue;
+            }
+            // Across one line (x: two cells of a row; y: two of a column), spanning both cells
+            // in the other direction: the slab case of the overlap (DiscOverlap), whose two
+            // half-plane terms off the disc are exactly 0 and π r².
+            const bool acrossX = ux == bx + 1 && by == uy;
+            const bool acrossY = uy == by + 1 && bx == ux;
+            if
+            (
+                faceBatch && (acrossX || acrossY)
+             && bx >= 1 && by >= 1 && ux <= nx && uy <= ny
+            )
+            {
+                const label c0 = slotCell[(by - 1)*nx + bx - 1];
+                const label c1 = acrossX ? slotCell[(by - 1)*nx + bx] : slotCell[by*nx + bx - 1];
+                const int k = acrossX ? 0 : 1, o = 1 - k;  // across, along
+                const scalar pk = k == 0 ? px : py, po = k == 0 ? py : px;
+                if
+                (
+                    bmin[c0][o] - po <= -r && bmax[c0][o] - po >= r
+                 && bmin[c1][o] - po <= -r && bmax[c1][o] - po >= r
+                 && bmin[c0][k] - pk <= -r && bmax[c1][k] - pk >= r
+                )
+                {
+                    room(2);
+                    cp[e] = c0;
+                    cp[e + 1] = c1;
+                    faceEntry_.append(e);
+                    faceParticle_.append(i);
+                    faceLine_.append(bmax[c0][k] - pk);  // the low cell's area: half(a)
+                    faceLine_.append(bmin[c1][k] - pk);  // the high one's: π r² − half(a)
+                    faceRadius_.append(r);
+                    faceRadius_.append(r);
+                    e += 2;
+                    continue;
+                }
             }
             const label i0 = max(label(0), bx - 1), i1 = min(nx - 1, ux - 1);
             const label j0 = max(label(0), by - 1), j1 = min(ny - 1, uy - 1);
@@ -599,8 +631,42 @@ void particleMeshCoupling::updateGrid2D
         {
             for (label k = start[i]; k < e; ++k) wp[k] /= t;
             if (!(t > 0)) ++outside_;
-            const scalar Vp = particleVolume(d);
-            for (label k = start[i]; k < e; ++k) solidc[cp[k]] += wp[k]*Vp;
+        }
+    }
+    start[n] = e;
+
+    // The particles across one line: both half-plane terms of all at once.
+    const label nFace = faceEntry_.size();
+    faceArea_.setSize(2*nFace);
+    ::pcdd::disc_half_plane_areas
+    (
+        std::size_t(2*nFace), faceLine_.cdata(), faceRadius_.cdata(), faceArea_.data()
+    );
+    for (label f = 0; f < nFace; ++f)
+    {
+        const label k = faceEntry_[f];
+        const scalar r = faceRadius_[2*f];
+        const scalar low = faceArea_[2*f];
+        const scalar high = max(constant::mathematical::pi*r*r - faceArea_[2*f + 1], 0.0);
+        if (!(low > 0 && high > 0))
+        {
+            updateGrid2D(particles, local, false);  // a sliver: the general path for all
+            return;
+        }
+        const scalar t = 0.0 + low + high;
+        wp[k] = local ? low/t : low;
+        wp[k + 1] = local ? high/t : high;
+        // Its particle: the one whose entries start at k.
+        total[faceParticle_[f]] = t;
+    }
+
+    if (local)
+    {
+        // The solid volumes, particle by particle in order (porosity()'s sums).
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar Vp = particleVolume(diam[i]);
+            for (label k = start[i]; k < start[i + 1]; ++k) solidc[cp[k]] += wp[k]*Vp;
             solidVolumeParticles_ += Vp;
         }
     }

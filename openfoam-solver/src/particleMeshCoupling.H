@@ -172,7 +172,11 @@ private:
     //- update()'s loop over the particles: the quasi-2D grid with ascending cell labels
     //  (blockMesh meshes: the riser), and any other mesh. local: serial, not distributed
     //  (weights normalised in the loop).
-    void updateGrid2D(const ::pcdd::foam::ParticleSet& particles, bool local);
+    //  faceBatch: the particles across one grid line through pcdd::disc_half_plane_areas.
+    void updateGrid2D
+    (
+        const ::pcdd::foam::ParticleSet& particles, bool local, bool faceBatch
+    );
     void updateGeneral(const ::pcdd::foam::ParticleSet& particles, bool local);
     //- Cell among `cand` that holds p, or -1.
     label containingCell(const point& p, const DynamicList<label>& cand) const;
@@ -243,6 +247,11 @@ private:
     scalar solidVolumeParticles_ = 0;  // and Σ_i V_i with it
     mutable List<scalar> packed_;      // combineColumns(): interleaved columns
     DynamicList<label> cand_;          // update(): candidate cells of one particle
+    // updateGrid2D(): the particles across one grid line, two entries each: the first of
+    // their weight entries, the particle, the lines relative to the centre, the radius.
+    DynamicList<label> faceEntry_, faceParticle_;
+    DynamicList<scalar> faceLine_, faceRadius_;
+    List<scalar> faceArea_;
 };
 
 } // End namespace pcddFoam

@@ -90,4 +90,50 @@ TEST(DiscOverlap, BadInputNamed) {
   expect_names([] { pcdd::DiscOverlap(0, 0, 1).area(0, 1, 0, INFINITY); }, "ymax");
 }
 
+// disc_half_plane_areas (many discs at once, on vector lanes) against the circular segment's
+// closed form in long double, π r² − r² acos(a/r) + a √(r² − a²), and against DiscOverlap::half
+// (glibc's asin): within a few ulps of π r²; exactly 0 and π r² off the disc; and the area of
+// an entry does not depend on the batch it is in (the tail goes through the same lanes).
+TEST(DiscHalfPlaneAreas, TheSegmentAreaForManyDiscsAtOnce) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.2, 1.2), ur(1e-6, 1e-3);
+  const std::size_t n = 1003;  // not a multiple of any vector width
+  std::vector<double> a(n), r(n), area(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    r[k] = ur(rng);
+    a[k] = u(rng) * r[k];
+  }
+  a[0] = -r[0];
+  a[1] = r[1];
+  a[2] = 0.0;
+  a[3] = std::nextafter(-r[3], 0.0);  // a sliver
+  pcdd::disc_half_plane_areas(n, a.data(), r.data(), area.data());
+  for (std::size_t k = 0; k < n; ++k) {
+    const long double rl = r[k], al = a[k], full = 3.14159265358979323846264338327950288L * rl * rl;
+    long double exact;
+    if (al <= -rl) exact = 0.0L;
+    else if (al >= rl) exact = full;
+    else exact = full - rl * rl * std::acos(al / rl) + al * std::sqrt(rl * rl - al * al);
+    // A few ulps of π r², plus what one rounding of a/r makes of the area where the line
+    // nears the disc's edge (d area / d(a/r) = 2 r² √(1 − (a/r)²), asin's slope ∝ 1/√(1 − (a/r)²)).
+    const double eps = 2.220446049250313e-16, q = std::min(std::abs(a[k] / r[k]), 1.0);
+    const double tol = 4 * eps * M_PI * r[k] * r[k] +
+                       2 * eps * r[k] * r[k] / std::sqrt(std::max(1 - q * q, eps));
+    EXPECT_NEAR(area[k], static_cast<double>(exact), tol) << k;
+    pcdd::DiscOverlap disc(0.0, 0.0, r[k]);
+    EXPECT_NEAR(area[k], disc.half(a[k]), tol) << k;
+    if (a[k] <= -r[k]) {
+      EXPECT_EQ(area[k], 0.0) << k;
+    }
+    if (a[k] >= r[k]) {
+      EXPECT_EQ(area[k], M_PI * r[k] * r[k]) << k;
+    }
+  }
+  for (std::size_t m = 0; m < 20; ++m) {  // batches of every length up to 19, from entry 100
+    std::vector<double> part(m);
+    pcdd::disc_half_plane_areas(m, a.data() + 100, r.data() + 100, part.data());
+    for (std::size_t k = 0; k < m; ++k) EXPECT_TRUE(same_bits(part[k], area[100 + k])) << m << " " << k;
+  }
+}
+
 }  // namespace

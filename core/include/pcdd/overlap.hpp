@@ -1,5 +1,7 @@
 #pragma once
 // Overlap geometry for the quasi-2D cell porosity and drag deposition (doc/design.md §1.4).
+#include <cstddef>
+
 namespace pcdd {
 
 // Exact area of the disc (centre cx, cy; radius r > 0) inside the axis-aligned rectangle
@@ -35,6 +37,15 @@ class DiscOverlap {
   Quadrant quadrant_[16];
   int n_half_ = 0, n_quadrant_ = 0;
 };
+
+// The half-plane term DiscOverlap::half for many discs at once: area[k] = the area of the disc
+// of radius r[k] on the side x < a[k] of a line, a[k] relative to the disc's centre (0 for
+// a[k] <= −r[k], π r[k]² for a[k] >= r[k]). The same formula as DiscOverlap::half, on vector
+// lanes (Highway's Asin and Sqrt instead of glibc's asin and sqrt: within a few ulps of π r²
+// of it). pcddFoam's quasi-2D weights of the particles that cross one cell face: the area on
+// the face's one side is area[k], on the other π r² − area[k] (one asin per particle, 8 at a
+// time on AVX-512). r[k] > 0 and a[k] finite (not checked: the callers' cell boxes are).
+void disc_half_plane_areas(std::size_t n, const double* a, const double* r, double* area);
 
 // A 2D area porosity to a 3D-equivalent one: ε_3D = 1 − 2/sqrt(π √3) · (1 − ε_2D)^(3/2).
 double porosity_2d_to_3d(double eps_2d);
