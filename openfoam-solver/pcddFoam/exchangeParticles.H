@@ -22,8 +22,6 @@ if (particleSource)
                 << " reported impulses for " << label(received->size())
                 << " particles, the step had " << n << exit(FatalError);
         }
-        static List<vector> deficit;  // kept across steps (see updateParticles.H)
-        deficit.setSize(n);
         // Σ_i I_i, each particle once (distributed copies: the primary one), and the cell
         // deposit of the deficit (deposit()'s numbers), in this loop.
         dragDeficit = Zero;
@@ -31,9 +29,9 @@ if (particleSource)
         for (label i = 0; i < n; ++i)
         {
             const vector Ii((*received)[i][0], (*received)[i][1], (*received)[i][2]);
-            deficit[i] = Fi[i]*runTime.deltaTValue() - Ii;
+            const vector deficit(Fi[i]*runTime.deltaTValue() - Ii);
             if (coupling.counted(i)) particleImpulse += Ii;
-            coupling.depositParticle(i, deficit[i], dragDeficit);
+            coupling.depositParticle(i, deficit, dragDeficit);
         }
         coupling.reduceParticleSum(particleImpulse);
         const vector pending = gSum(dragDeficit);

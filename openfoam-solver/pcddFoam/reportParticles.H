@@ -15,9 +15,6 @@ if (particleSource)
 
     List<vector>& Fi = stepDrag;
     Fi.setSize(n);
-    gasAtParticles.gas_velocity.resize(n);
-    gasAtParticles.grad_p.resize(n);
-    gasAtParticles.drag_force.resize(n);
     // Σ_i F_i, each particle once (distributed copies: the primary one), and the cell
     // deposit of F_i (deposit()'s numbers), in this loop.
     vectorField& fd = Fdrag.primitiveFieldRef();
@@ -29,11 +26,20 @@ if (particleSource)
         Fi[i] = gasAtParticles.beta[i]*(Ui[i] - v);
         if (coupling.counted(i)) sumParticles += Fi[i];
         coupling.depositParticle(i, Fi[i], fd);
-        for (direction k = 0; k < 3; ++k)
+    }
+    if (!concurrentScheme)
+    {
+        // The gas the DEM is sent now (sourceReceive below); the concurrent scheme sent it at
+        // the step's start (sendGasConcurrent.H).
+        gasAtParticles.gas_velocity.resize(n);
+        gasAtParticles.grad_p.resize(n);
+        for (label i = 0; i < n; ++i)
         {
-            gasAtParticles.gas_velocity[i][k] = Ui[i][k];
-            gasAtParticles.grad_p[i][k] = gradPi[i][k];
-            gasAtParticles.drag_force[i][k] = Fi[i][k];
+            for (direction k = 0; k < 3; ++k)
+            {
+                gasAtParticles.gas_velocity[i][k] = Ui[i][k];
+                gasAtParticles.grad_p[i][k] = gradPi[i][k];
+            }
         }
     }
     coupling.reduceParticleSum(sumParticles);

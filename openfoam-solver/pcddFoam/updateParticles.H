@@ -82,10 +82,6 @@ if (particleSource)
     const List<vector>& uAt = reuse ? lastGas.U() : Ui;
     const List<scalar>& nuAt = reuse ? lastGas.nu() : nuI;
     const List<scalar>& epsCellAt = reuse ? lastGas.epsCell() : epsCell;
-    static List<scalar> betaI;
-    static List<vector> betaV;
-    betaI.setSize(n);
-    betaV.setSize(n);
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.porosity.resize(n);
     gasAtParticles.beta.resize(n);
@@ -93,14 +89,22 @@ if (particleSource)
     // vectorised form where it has one: PCDD). A particle outside the mesh (warned above) gets
     // no gas and no drag (the gas could not receive its reaction); its cell porosity and ν
     // would be 0, which no drag law accepts: it is given harmless inputs and β = 0 after.
-    static std::vector<double> epsIn, slipIn, rhoIn, muIn;
-    epsIn.resize(n);
+    // ε and β are written where the DEM's data and reportParticles.H read them
+    // (gasAtParticles): no copies.
+    std::vector<double>& epsIn = gasAtParticles.porosity;
+    std::vector<double>& betaI = gasAtParticles.beta;
+    static std::vector<double> slipIn, rhoIn, muIn;
     slipIn.resize(n);
-    rhoIn.assign(n, rhoGas.value());
+    if (rhoIn.size() != std::size_t(n) || (n > 0 && rhoIn[0] != rhoGas.value()))
+    {
+        rhoIn.assign(n, rhoGas.value());
+    }
     muIn.resize(n);
+    bool anyOutside = false;
     for (label i = 0; i < n; ++i)
     {
         const bool inside = reuse ? lastGas.overlapsMesh(i) : coupling.overlapsMesh(i);
+        anyOutside = anyOutside || !inside;
         const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
         epsIn[i] = !inside ? 1.0 : drag.kernelPorosity() ? (*epsKernel)[i] : epsCellAt[i];
         slipIn[i] = inside ? mag(uAt[i] - v) : 0.0;
@@ -112,14 +116,10 @@ if (particleSource)
          muIn.data()},
         betaI.data()
     );
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; anyOutside && i < n; ++i)
     {
         const bool inside = reuse ? lastGas.overlapsMesh(i) : coupling.overlapsMesh(i);
         if (!inside) betaI[i] = 0;
-        const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
-        betaV[i] = betaI[i]*v;
-        gasAtParticles.porosity[i] = epsIn[i];
-        gasAtParticles.beta[i] = betaI[i];
     }
 
     if (concurrentScheme)
@@ -145,7 +145,8 @@ if (particleSource)
     {
         if (coupling.overlapsMesh(i))
         {
-            coupling.depositParticle(i, betaI[i], kd, betaV[i], kdUp);
+            const vector v(set.velocity[i][0], set.velocity[i][1], set.velocity[i][2]);
+            coupling.depositParticle(i, betaI[i], kd, betaI[i]*v, kdUp);
         }
     }
 

@@ -44,7 +44,6 @@ struct GasAtParticles {
   std::vector<Vec3> gas_velocity;  // u_i, overlap-weighted cell average [m/s]
   std::vector<Vec3> grad_p;        // ∇p at the particle [Pa/m] (force −V_i ∇p is the DEM's job)
   std::vector<double> porosity;    // ε at the particle as fed to the drag law
-  std::vector<Vec3> drag_force;    // F_i = β_i (u_i − v_i) [N]
   std::vector<double> beta;        // β_i [kg/s]
 };
 
