@@ -26,6 +26,22 @@
 namespace pcdd::coupling {
 namespace {
 
+// Kernel buffers that hold a whole message of the riser (8230 particles: ≈ 0.6 MB) each way:
+// a side that sends its data then goes on at once instead of waiting, chunk by chunk, for its
+// peer to wake up and read (bench/coupled, session 13). Asked before connect / listen (TCP's
+// window scaling is agreed then); the kernel caps it at net.core.wmem_max / rmem_max, and
+// TCP's own tuning of the sizes is then off, so a smaller cap than the default is not asked.
+void ask_large_buffers(int fd) {
+  constexpr int kWanted = 4 << 20;
+  for (const int option : {SO_SNDBUF, SO_RCVBUF}) {
+    int have = 0;
+    socklen_t len = sizeof have;
+    if (::getsockopt(fd, SOL_SOCKET, option, &have, &len) == 0 && have >= kWanted) continue;
+    ::setsockopt(fd, SOL_SOCKET, option, &kWanted, sizeof kWanted);
+  }
+}
+
+
 using Clock = std::chrono::steady_clock;
 
 struct Endpoint {
@@ -124,6 +140,7 @@ std::unique_ptr<SocketTransport> SocketTransport::connect(const std::string& end
     const int fd = ::socket(e.unix_socket ? AF_UNIX : AF_INET,
                             SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
     if (fd < 0) throw CouplingError(sys_error("socket"));
+    ask_large_buffers(fd);
     int rc;
     if (e.unix_socket) {
       const sockaddr_un a = unix_address(e);
@@ -315,6 +332,7 @@ SocketListener::SocketListener(const std::string& endpoint, bool require_run_tok
   const Endpoint e = parse_endpoint(endpoint);
   fd_ = ::socket(e.unix_socket ? AF_UNIX : AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw CouplingError(sys_error("socket"));
+  ask_large_buffers(fd_);  // inherited by the accepted connections
   int rc;
   if (e.unix_socket) {
     ::unlink(e.path.c_str());  // a stale socket file of an earlier run
