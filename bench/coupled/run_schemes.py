@@ -12,17 +12,20 @@ runs: /proc schedstat of both, sampled every ~1 ms; wait_both), and the outputs 
 particle vertical velocity (thermo c_vymean) at the end and averaged over the thermo lines, the
 mean kernel porosity, and the solids mass that left at the outlet (fix riser/feed's flux file).
 
-usage: run_schemes.py WORKDIR --build DIR [--build-before DIR] [--time 0.002] [--repeat 2]
+usage: run_schemes.py WORKDIR --build DIR [--build-before DIR] [--time 0.002] [--repeat 2] [--profiling]
                       [--variants seq,conc,seq-mpi,conc-mpi,before-mpi]
   seq / conc:           sequential / concurrent, 1 + 1 processes
   seq-mpi / conc-mpi:   the DEM on 2 MPI ranks, the gas on 1 (the issue's measurement)
   before-mpi:           seq-mpi with the programs of --build-before (a build without the
                         project's idle waiting: MPI ranks busy-poll while they wait)
+--profiling: OpenFOAM's profiling of pcddFoam on (one write at the end), and its table of
+scopes (pcddFoam::particles::*, pcddFoam::source::*, fvMatrix::solve.*) for run #0 of each variant.
 --ratio N: DEM steps per gas step (default 8 = doc/design.md §2's 2e-6 s; 80 = the tutorial's default
 2e-5 s); the porosity is evaluated and the outlet checked once per coupling interval (the
 outlet at most every 80 steps), as tutorials/microRiser/Allrun does.
 Needs blockMesh on PATH; sets WM_PROJECT_DIR=/usr/share/openfoam if unset."""
 import argparse
+import glob
 import os
 import re
 import shutil
@@ -96,7 +99,7 @@ def edit(path, pattern, replacement):
     open(path, "w").write(text)
 
 
-def make_case(work, name, scheme, nsteps, ratio=RATIO):
+def make_case(work, name, scheme, nsteps, ratio=RATIO, profiling=False):
     case = os.path.join(work, name)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(TUTORIAL, case, ignore=shutil.ignore_patterns(
@@ -105,7 +108,11 @@ def make_case(work, name, scheme, nsteps, ratio=RATIO):
     os.makedirs(os.path.join(case, "post"))
     control = os.path.join(case, "system", "controlDict")
     edit(control, r"(?m)^endTime\s+[^;]*;", f"endTime         {nsteps * DT_DEM!r};")
-    edit(control, r"(?m)^writeInterval\s+[^;]*;", f"writeInterval   {10 * nsteps};")  # no writes
+    # No writes; with --profiling one at the end, which writes OpenFOAM's profiling.
+    edit(control, r"(?m)^writeInterval\s+[^;]*;",
+         f"writeInterval   {nsteps // ratio if profiling else 10 * nsteps};")
+    if profiling:
+        edit(control, r"(?m)^(profiling\s*\{\s*active\s+)false;", r"\1true;")
     edit(control, r"(?m)^deltaT\s+[^;]*;", f"deltaT          {ratio * DT_DEM!r};")
     with open(os.path.join(case, "constant", "pcddProperties"), "a") as f:
         f.write(f"\ncouplingScheme  {scheme};\n")
@@ -127,10 +134,31 @@ def outputs(case):
                 eps_end=rows[-1]["epsmean"], mass_out=mass)
 
 
-def run(key, work, exes, nsteps, rep, ratio=RATIO):
+def profiling_table(case, gas_steps):
+    """OpenFOAM's profiling of pcddFoam (<time>/uniform/profiling, written at the run's one
+    write time): per scope its calls, total and own (total minus nested scopes) time."""
+    files = glob.glob(os.path.join(case, "[0-9]*", "uniform", "profiling"))
+    if not files:
+        raise SystemExit(f"{case}: no <time>/uniform/profiling (profiling not active?)")
+    text = open(max(files, key=os.path.getmtime)).read()
+    rows = []
+    for block in re.findall(r"trigger\d+\s*\{([^}]*)\}", text):
+        def field(name):
+            m = re.search(rf"\b{name}\s+([^;]+);", block)
+            return m.group(1).strip().strip('"') if m else None
+        rows.append((field("description"), int(field("calls")), float(field("totalTime")),
+                     float(field("childTime") or 0.0)))
+    lines = ["| scope | calls | total [s] | own [s] | own per gas step [µs] |", "|---|---|---|---|---|"]
+    for desc, calls, total, child in sorted(rows, key=lambda r: -r[2]):
+        lines.append(f"| {desc} | {calls} | {total:.3f} | {total - child:.3f} | "
+                     f"{1e6 * (total - child) / gas_steps:.0f} |")
+    return lines
+
+
+def run(key, work, exes, nsteps, rep, ratio=RATIO, profiling=False):
     label, scheme, dem_np, which = VARIANTS[key]
     foam, lmp = exes[which]
-    case = make_case(work, f"{key}_{rep}", scheme, nsteps, ratio)
+    case = make_case(work, f"{key}_{rep}", scheme, nsteps, ratio, profiling)
     env = dict(os.environ)
     t0 = time.time()
     fp = subprocess.Popen([foam], cwd=case, env=env, stdout=open(os.path.join(case, "log.pcddFoam"), "w"),
@@ -156,7 +184,7 @@ def run(key, work, exes, nsteps, rep, ratio=RATIO):
         raise SystemExit(f"{key}: exit codes {lrc} (pcdd-liggghts), {frc} (pcddFoam) in {case}")
     # With mpirun the DEM process sampled is mpirun itself (asleep): no overlap figure.
     return dict(wall=wall, dem_cpu=lcpu, gas_cpu=fcpu, cpu=lcpu + fcpu,
-                overlap=overlap if dem_np == 1 else float("nan"), **outputs(case))
+                overlap=overlap if dem_np == 1 else float("nan"), case=case, **outputs(case))
 
 
 def main():
@@ -168,6 +196,8 @@ def main():
     ap.add_argument("--repeat", type=int, default=2)
     ap.add_argument("--variants", default="seq,conc")
     ap.add_argument("--ratio", type=int, default=RATIO)
+    ap.add_argument("--profiling", action="store_true",
+                    help="OpenFOAM's profiling of pcddFoam on; its table per variant (run #0)")
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")  # v1912 finds etc/ by it
     keys = a.variants.split(",")
@@ -186,7 +216,7 @@ def main():
     results = {k: [] for k in keys}
     for rep in range(a.repeat):
         for k in keys:
-            r = run(k, a.work, exes, nsteps, rep, a.ratio)
+            r = run(k, a.work, exes, nsteps, rep, a.ratio, a.profiling)
             results[k].append(r)
             print(f"{k} #{rep}: wall {r['wall']:.1f} s, CPU DEM {r['dem_cpu']:.1f} s + gas "
                   f"{r['gas_cpu']:.1f} s, both on a core {r['overlap']:.1f} s; vy end {r['vy_end']:.6g} m/s, mass out {r['mass_out']:.4g} kg",
@@ -213,6 +243,10 @@ def main():
         r = results[k][0]
         lines.append(f"| {k} | {r['vy_end']:.9g} | {r['vy_avg']:.9g} | {r['eps_end']:.9g} | "
                      f"{r['mass_out']:.6g} |")
+    if a.profiling:
+        for k in keys:
+            lines += ["", f"OpenFOAM's profiling of pcddFoam, {k} run #0 ({nsteps // a.ratio} gas steps):", ""]
+            lines += profiling_table(results[k][0]["case"], nsteps // a.ratio)
     text = "\n".join(lines) + "\n"
     open(os.path.join(a.work, "figures.md"), "w").write(text)
     print(text)

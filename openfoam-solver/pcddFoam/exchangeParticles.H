@@ -7,6 +7,7 @@
 // its gas data, from the impulses copied at the step's end (exchangeImpulses).
 if (particleSource)
 {
+    addProfiling(particlesDeficit, "pcddFoam::particles::deficit");
     const label n = coupling.nParticles();
     const List<vector>& Fi = stepDrag;
     const vector& gasLoss = stepGasLoss;

@@ -1,11 +1,15 @@
 // Calls into the particle source that may fail because of a coupling peer (lost, time-out,
 // handshake mismatch, protocol): each failure is a FatalError naming it (non-zero exit).
+// Each is a scope of OpenFOAM's profiling (controlDict `profiling { active true; }`, written
+// to <time>/uniform/profiling; README.md "Where the time goes"): with a coupled DEM they hold
+// the transfers and the waits for the DEM.
 #ifndef pcddParticleSourceCalls_H
 #define pcddParticleSourceCalls_H
 
 #include <exception>
 
 #include "Time.H"
+#include "profiling.H"
 #include "pcdd/foam/particle_source.hpp"
 
 namespace Foam
@@ -19,6 +23,7 @@ inline const ::pcdd::foam::ParticleSet& sourceParticles
     const Time& runTime
 )
 {
+    addProfiling(sourceParticles, "pcddFoam::source::particles");
     try
     {
         return source.particles(runTime.value(), runTime.deltaTValue());
@@ -40,6 +45,7 @@ inline void sourceReceive
     const Time& runTime
 )
 {
+    addProfiling(sourceReceive, "pcddFoam::source::receive");
     try
     {
         source.receive(gas);
@@ -60,6 +66,7 @@ inline void sourceSendGas
     const Time& runTime
 )
 {
+    addProfiling(sourceSendGas, "pcddFoam::source::sendGas");
     try
     {
         source.send_gas(gas);
@@ -78,6 +85,7 @@ inline void sourceAwaitImpulses
     const Time& runTime
 )
 {
+    addProfiling(sourceAwaitImpulses, "pcddFoam::source::awaitImpulses");
     try
     {
         source.await_impulses();

@@ -8,6 +8,7 @@ if (particleSource)
     const pcdd::foam::ParticleSet& set =
         pcddFoam::sourceParticles(*particleSource, runTime);
     const label n = coupling.nParticles();
+    addProfiling(particlesReport, "pcddFoam::particles::report");
     const volVectorField gradP(gasPressureGradient());
     // u and ∇p at the particles (one reduction for both).
     static List<vector> Ui, gradPi;  // kept across steps (see updateParticles.H)
@@ -102,12 +103,14 @@ if (particleSource)
                 drag.kernelPorosity() ? List<scalar>() : coupling.average(alpha), overlaps
             );
         }
+        endProfiling(particlesReport);
         // The DEM has had this step's gas data since its start (sendGasConcurrent.H) and
         // integrated the interval meanwhile: its impulses of the step.
         pcddFoam::sourceAwaitImpulses(*particleSource, runTime);
     }
     else
     {
+        endProfiling(particlesReport);
         pcddFoam::sourceReceive(*particleSource, gasAtParticles, runTime);
     }
 }

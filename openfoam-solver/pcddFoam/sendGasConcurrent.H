@@ -10,6 +10,7 @@
 // correction then accounts their difference to the gas's implicit drag exactly as in the
 // sequential scheme.
 {
+    addProfiling(particlesSendGas, "pcddFoam::particles::sendGas");
     static List<vector> gradPi;  // kept across steps (see above)
     if (!reuse)
     {

@@ -17,6 +17,7 @@ if (particleSource)
     const bool reuse = concurrentScheme && lastGas.matches(set);
     const auto mapParticles = [&]()
     {
+        addProfiling(particlesMap, "pcddFoam::particles::map");
         coupling.update(set);
         porosityStats = coupling.porosity(alpha, alpha2D.get(), alphaMin);
         alphaf = fvc::interpolate(alpha);
@@ -68,6 +69,7 @@ if (particleSource)
     static List<scalar> epsCell, nuI;
     if (!reuse)
     {
+        addProfiling(particlesGas, "pcddFoam::particles::gasAtParticles");
         const tmp<volScalarField> tnu(laminarTransport.nu());
         if (drag.kernelPorosity())
         {
@@ -82,6 +84,7 @@ if (particleSource)
     const List<vector>& uAt = reuse ? lastGas.U() : Ui;
     const List<scalar>& nuAt = reuse ? lastGas.nu() : nuI;
     const List<scalar>& epsCellAt = reuse ? lastGas.epsCell() : epsCell;
+    addProfiling(particlesDrag, "pcddFoam::particles::drag");
     gasAtParticles.gas_velocity.resize(n);
     gasAtParticles.porosity.resize(n);
     gasAtParticles.beta.resize(n);
@@ -121,6 +124,7 @@ if (particleSource)
         const bool inside = reuse ? lastGas.overlapsMesh(i) : coupling.overlapsMesh(i);
         if (!inside) betaI[i] = 0;
     }
+    endProfiling(particlesDrag);
 
     if (concurrentScheme)
     {
@@ -137,6 +141,7 @@ if (particleSource)
 
     // Kd = Σ_i w_ic β_i / (ρ V'_c), KdUp = Σ_i w_ic β_i v_i / (ρ V'_c), with this step's
     // overlap weights (a particle that overlaps no cell now deposits nothing: warned above).
+    addProfiling(particlesDeposit, "pcddFoam::particles::depositDrag");
     scalarField& kd = Kd.primitiveFieldRef();
     vectorField& kdUp = KdUp.primitiveFieldRef();
     kd = 0;
