@@ -2,9 +2,10 @@
 # on tutorials/settlingSphere: the short settling run with its checks (Schiller-Naumann terminal
 # velocity, RK4 history, momentum conservation, the first interval's impulse in closed form), for
 # both coupling schemes (sequential, concurrent; serial and the gas on 2 ranks), peer faults,
-# handshake mismatches (coupling_scheme among them), bad input.
+# handshake mismatches (coupling_scheme among them), bad input; OpenFOAM's profiling of the
+# particle work (profiling: once per gas step each).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(_modes settling settling-mpi settling-concurrent settling-mpi-concurrent dem-killed dem-stopped
+set(_modes settling settling-mpi settling-concurrent settling-mpi-concurrent profiling dem-killed dem-stopped
     foam-killed mismatch-step-ratio mismatch-drag-law mismatch-coupling-scheme
     run-length-mismatch
     bad-endpoint missing-endpoint bad-timeout adjust-time-step bad-coupling-scheme concurrent-inprocess)

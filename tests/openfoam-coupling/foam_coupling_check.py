@@ -11,6 +11,7 @@ MODE: settling | settling-mpi | settling-concurrent | settling-mpi-concurrent | 
 
 Every process runs under a time-out (and is killed at exit), so nothing can hang the suite."""
 import math
+import glob
 import os
 import re
 import shutil
@@ -161,6 +162,21 @@ def settling(scheme=None):
     case = fresh_case("settling" + ("_" + scheme if scheme else ""))
     if scheme:
         use_scheme(case, scheme)
+    run_short(case)
+    first_interval_impulse(case, scheme or "sequential")
+    if scheme:
+        for log, line in (("log.pcddFoam", f"coupling scheme {scheme}"),
+                          ("log.liggghts.screen", f"coupling scheme {scheme}")):
+            if line not in text(case, log):
+                fail(f"{log} does not say '{line}'")
+    if scheme == "concurrent":
+        reused_steps(case)
+    if glob.glob(os.path.join(case, "*", "uniform", "profiling")):
+        fail("profiling output without 'profiling { active true; }' in controlDict")
+
+
+def run_short(case):
+    """The case's Allrun --short, with this build's programs."""
     # PCDD_REPO: the copied case's check.py imports the repository's python/pcdd.
     env = dict(os.environ, PCDD_FOAM_BIN=FOAM, PCDD_LIGGGHTS_BIN=LMP, PCDD_SETTLING_REFERENCE=REF,
                PCDD_RUN_TIMEOUT="100",
@@ -172,14 +188,49 @@ def settling(scheme=None):
     print(f"Allrun --short took {time.time() - t0:.1f} s")
     if r.returncode != 0:
         fail(f"Allrun --short exited with {r.returncode}")
-    first_interval_impulse(case, scheme or "sequential")
-    if scheme:
-        for log, line in (("log.pcddFoam", f"coupling scheme {scheme}"),
-                          ("log.liggghts.screen", f"coupling scheme {scheme}")):
-            if line not in text(case, log):
-                fail(f"{log} does not say '{line}'")
-    if scheme == "concurrent":
-        reused_steps(case)
+
+
+def profiling():
+    """OpenFOAM's profiling of pcddFoam (controlDict `profiling { active true; }`), on the
+    settling run with the concurrent scheme: the last write time's uniform/profiling holds
+    each scope of the particle work and of the transfers, entered once per gas step up to that
+    time (the steps counted from the time and deltaT), each within the whole run's time."""
+    case = fresh_case("profiling")
+    use_scheme(case, "concurrent")
+    with open(os.path.join(case, "system", "controlDict"), "a") as f:
+        f.write("\nprofiling { active true; cpuInfo false; memInfo false; sysInfo false; }\n")
+    run_short(case)
+    files = glob.glob(os.path.join(case, "[0-9]*", "uniform", "profiling"))
+    if not files:
+        fail("no <time>/uniform/profiling written")
+    path = max(files, key=lambda f: float(f.split(os.sep)[-3]))
+    written = float(path.split(os.sep)[-3])
+    m = re.search(r"(?m)^deltaT\s+([^;]+);", text(case, "system/controlDict"))
+    steps = round(written / float(m.group(1)))
+    scopes = {}
+    for block in re.findall(r"trigger\d+\s*\{([^}]*)\}", open(path).read()):
+        desc = re.search(r'description\s+"([^"]*)"', block).group(1)
+        calls = int(re.search(r"\bcalls\s+(\d+);", block).group(1))
+        total = float(re.search(r"\btotalTime\s+([^;]+);", block).group(1))
+        calls0, total0 = scopes.get(desc, (0, 0.0))
+        scopes[desc] = (calls0 + calls, total0 + total)
+    main_total = scopes.get("application::main", (0, 0.0))[1]
+    per_step = ["pcddFoam::particles::map", "pcddFoam::particles::drag",
+                "pcddFoam::particles::sendGas", "pcddFoam::particles::depositDrag",
+                "pcddFoam::particles::report", "pcddFoam::particles::deficit",
+                "pcddFoam::source::sendGas", "pcddFoam::source::awaitImpulses"]
+    for desc in per_step:
+        if desc not in scopes:
+            fail(f"{path}: no scope '{desc}' (scopes: {sorted(scopes)})")
+        calls, total = scopes[desc]
+        print(f"{desc}: {calls} calls, {total:.4g} s")
+        # The deficit of a step is deposited in the next one (concurrent): the last step's
+        # when the next starts, or at the write time itself (never deferred there).
+        if calls != steps:
+            fail(f"{desc}: {calls} calls up to t = {written} s, expected one per gas step: {steps}")
+        if not 0 <= total <= main_total:
+            fail(f"{desc}: {total} s, outside [0, the run's {main_total} s]")
+    print(f"profiling: {len(per_step)} scopes, each once per gas step ({steps} steps)")
 
 
 def reused_steps(case):
@@ -420,6 +471,8 @@ elif MODE == "mismatch-coupling-scheme":
 elif MODE == "settling-concurrent":
     settling("concurrent")
     same_first_gas_step("settling_concurrent", "settling_sequential")
+elif MODE == "profiling":
+    profiling()
 elif MODE == "settling-mpi-concurrent":
     settling_mpi("concurrent")
 elif MODE == "bad-coupling-scheme":
