@@ -20,6 +20,7 @@ BAD = [
     ("PCDD_RISER_MESH", "10by160"),
     ("PCDD_RISER_MESH", "0x160"),
     ("PCDD_RISER_SCHEME", "parallel"),
+    ("PCDD_RISER_PROFILING", "yes"),
     ("PCDD_RISER_POROSITY", "voronoi"),
     ("PCDD_RISER_DEM_PROCS", "0"),
 ]
