@@ -97,11 +97,14 @@ if (particleSource)
             {
                 overlaps[i] = coupling.overlapsMesh(i);
             }
-            lastGas.store
+            List<scalar> nuLast(coupling.average(laminarTransport.nu()()));
+            List<scalar> epsLast
             (
-                set, Ui, gradPi, coupling.average(laminarTransport.nu()()),
-                drag.kernelPorosity() ? List<scalar>() : coupling.average(alpha), overlaps
+                drag.kernelPorosity() ? List<scalar>() : coupling.average(alpha)
             );
+            // Ui and gradPi are rewritten whole in the next step (coupling.average): their
+            // storage goes to lastGas, lastGas's old storage comes back (no copies).
+            lastGas.take(set, Ui, gradPi, nuLast, epsLast, overlaps);
         }
         endProfiling(particlesReport);
         // The DEM has had this step's gas data since its start (sendGasConcurrent.H) and

@@ -26,6 +26,27 @@ void gasAtLastParticles::store
 }
 
 
+void gasAtLastParticles::take
+(
+    const ::pcdd::foam::ParticleSet& set,
+    List<vector>& U,
+    List<vector>& gradP,
+    List<scalar>& nu,
+    List<scalar>& epsCell,
+    List<bool>& overlapsMesh
+)
+{
+    U_.swap(U);
+    gradP_.swap(gradP);
+    nu_.swap(nu);
+    epsCell_.swap(epsCell);
+    overlaps_.swap(overlapsMesh);
+    id_ = set.id;
+    membership_ = set.membership;
+    valid_ = !set.id.empty() && set.id.size() == set.size();
+}
+
+
 bool gasAtLastParticles::matches(const ::pcdd::foam::ParticleSet& set)
 {
     if (!valid_ || set.id.size() != set.size() || set.id.empty()) return false;

@@ -46,6 +46,19 @@ public:
         const UList<bool>& overlapsMesh
     );
 
+    //- The same, taking the lists' storage instead of copying it: each is swapped with the
+    //  one kept from the step before, so the caller gets that one back, contents unspecified
+    //  (it rewrites them in the next step).
+    void take
+    (
+        const ::pcdd::foam::ParticleSet& set,
+        List<vector>& U,
+        List<vector>& gradP,
+        List<scalar>& nu,
+        List<scalar>& epsCell,
+        List<bool>& overlapsMesh
+    );
+
     //- Nothing usable (a write time: a resumed run starts without it).
     void clear() { valid_ = false; }
 

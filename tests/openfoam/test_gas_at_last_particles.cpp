@@ -28,7 +28,7 @@ pcdd::foam::ParticleSet set_of(const std::vector<std::int64_t>& ids, std::size_t
 
 // Values that say which id they belong to: u = (id, 2 id, 3 id), ∇p = −u, ν = id/10, ε = 1/id.
 void store_for(Foam::pcddFoam::gasAtLastParticles& g, const pcdd::foam::ParticleSet& s,
-               bool with_eps) {
+               bool with_eps, bool take = false) {
   const label n = label(s.size());
   List<vector> u(n), gp(n);
   List<scalar> nu(n), eps(with_eps ? n : 0);
@@ -41,7 +41,11 @@ void store_for(Foam::pcddFoam::gasAtLastParticles& g, const pcdd::foam::Particle
     if (with_eps) eps[i] = 1 / id;
     overlaps[i] = s.id[i] % 2 == 0;
   }
-  g.store(s, u, gp, nu, eps, overlaps);
+  if (take) {
+    g.take(s, u, gp, nu, eps, overlaps);
+  } else {
+    g.store(s, u, gp, nu, eps, overlaps);
+  }
 }
 
 void expect_values_of(const Foam::pcddFoam::gasAtLastParticles& g,
@@ -63,6 +67,20 @@ TEST(GasAtLastParticles, SameParticlesSameOrder) {
   store_for(g, a, true);
   EXPECT_TRUE(g.matches(set_of({7, 3, 12, 5}, 1)));
   expect_values_of(g, a, true);
+}
+
+TEST(GasAtLastParticles, TakenListsAreStoredAsCopiedOnes) {
+  // take() swaps the lists' storage in (pcddFoam's reportParticles.H), twice in a row: the
+  // second time the caller's lists hold the first step's storage.
+  Foam::pcddFoam::gasAtLastParticles g;
+  store_for(g, set_of({7, 3, 12, 5}, 1), true, true);
+  const auto b = set_of({9, 3, 12}, 2);
+  store_for(g, b, true, true);
+  EXPECT_TRUE(g.matches(set_of({9, 3, 12}, 2)));
+  expect_values_of(g, b, true);
+  const auto c = set_of({12, 9}, 3);  // matched by id from the taken lists
+  ASSERT_TRUE(g.matches(c));
+  expect_values_of(g, c, true);
 }
 
 TEST(GasAtLastParticles, ReorderedAndRemovedAreMatchedById) {
