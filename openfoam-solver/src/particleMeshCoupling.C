@@ -455,7 +455,8 @@ void particleMeshCoupling::updateGrid2D
     // and the solid volumes deposited for porosity() after the loop, particle by particle (the
     // numbers, and each cell's order of sums, of porosity()'s own pass, which then only
     // converts).
-    // A particle that crosses one grid line only (most of the others: 88 % on the riser) gets
+    // A particle that crosses one grid line only (most of the others: 88 % for 54 µm particles
+    // spread uniformly over 250 µm cells, the riser's) gets
     // its two areas after the loop, all such particles at once on vector lanes
     // (pcdd::disc_half_plane_areas: the area on the line's low side; the other is π r² minus
     // it). If one of them is not positive (a sliver: the line within rounding of the disc's
