@@ -110,14 +110,12 @@ void DragHalfSteps::refresh_gains(std::size_t first, std::size_t last, const dou
 namespace {
 
 // The per-step pass of both_halves, with every array restrict-qualified as a parameter (GCC
-// then vectorises it without run-time overlap checks per particle). It writes the next half
-// kick's force into f and v_j − Δv_R into v, so that LIGGGHTS' final_integrate gives v_j and
-// its next initial_integrate v_R: no array of its own for that force, and no copy of it at
-// end_of_step (bench/coupled, session 13).
+// then vectorises it without run-time overlap checks per particle).
 void both_halves_pass(std::size_t first, std::size_t last, double h,
                       const double* __restrict c, const double* __restrict a,
                       const double* __restrict g, const double* __restrict m,
-                      double* __restrict part, double* __restrict v, double* __restrict f) {
+                      double* __restrict part, double* __restrict next, double* __restrict v,
+                      double* __restrict f) {
   const double inv_h = 1.0 / h, two_h = 2.0 * h;
   for (std::size_t i = first; i < last; ++i) {
     const double ai = a[i], gi = g[i], mi = m[i], m_over_h = mi * inv_h;
@@ -127,8 +125,9 @@ void both_halves_pass(std::size_t first, std::size_t last, double h,
       const double v_j = v_a + dv_left;
       const double dv_right = c[j] - ai * v_j + gi * f_raw;
       part[j] += mi * (dv_left + dv_right) - two_h * f_raw;
-      v[j] = v_j - dv_right;
-      f[j] = m_over_h * dv_right;
+      v[j] = v_j;
+      f[j] = 0.0;
+      next[j] = m_over_h * dv_right;
     }
   }
 }
@@ -139,7 +138,7 @@ void DragHalfSteps::both_halves(std::size_t first, std::size_t last, const doubl
                                 double* v, double* f) {
   refresh_gains(first, last, mass);
   both_halves_pass(first, last, h_, c_.data(), a_.data(), gain_.data(), mass,
-                   impulse_part_.data(), v, f);
+                   impulse_part_.data(), next_force_.data(), v, f);
 }
 
 namespace {

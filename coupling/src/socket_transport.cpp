@@ -29,10 +29,24 @@ namespace {
 // Kernel buffers that hold a whole message of the riser (8230 particles: ≈ 0.6 MB) each way:
 // a side that sends its data then goes on at once instead of waiting, chunk by chunk, for its
 // peer to wake up and read (bench/coupled, session 13). Asked before connect / listen (TCP's
-// window scaling is agreed then); the kernel caps it at net.core.wmem_max / rmem_max, and
-// TCP's own tuning of the sizes is then off, so a smaller cap than the default is not asked.
+// window scaling is agreed then) and again on every accepted socket (a UNIX socket does not
+// inherit the listener's sizes). A fixed size turns Linux's own growth of TCP buffers off, so
+// it is asked only where the kernel allows all of it (net.core.wmem_max and rmem_max, read
+// once); elsewhere the kernel's tuning stays.
+bool kernel_allows(const char* path, int bytes) {
+  std::FILE* f = std::fopen(path, "r");
+  if (!f) return false;
+  long cap = 0;
+  const bool read = std::fscanf(f, "%ld", &cap) == 1;
+  std::fclose(f);
+  return read && cap >= bytes;
+}
+
 void ask_large_buffers(int fd) {
   constexpr int kWanted = 4 << 20;
+  static const bool allowed = kernel_allows("/proc/sys/net/core/wmem_max", kWanted) &&
+                              kernel_allows("/proc/sys/net/core/rmem_max", kWanted);
+  if (!allowed) return;
   for (const int option : {SO_SNDBUF, SO_RCVBUF}) {
     int have = 0;
     socklen_t len = sizeof have;
@@ -332,7 +346,7 @@ SocketListener::SocketListener(const std::string& endpoint, bool require_run_tok
   const Endpoint e = parse_endpoint(endpoint);
   fd_ = ::socket(e.unix_socket ? AF_UNIX : AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw CouplingError(sys_error("socket"));
-  ask_large_buffers(fd_);  // inherited by the accepted connections
+  ask_large_buffers(fd_);  // TCP: inherited by the accepted connections
   int rc;
   if (e.unix_socket) {
     ::unlink(e.path.c_str());  // a stale socket file of an earlier run
@@ -526,6 +540,7 @@ std::unique_ptr<SocketTransport> SocketListener::accept(const SocketOptions& opt
     note("refused a connection to '" + endpoint_ + "': " + why + "; still waiting for the peer");
   };
   auto hand_over = [&](int fd) {
+    ask_large_buffers(fd);  // a UNIX socket does not inherit the listener's
     if (unix_path_.empty()) {
       const int one = 1;
       ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);

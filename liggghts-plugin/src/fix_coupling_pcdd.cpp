@@ -10,18 +10,16 @@
 // diverges for Δt > 2τ). Each DEM step j is two analytic half steps around its time t_j, with
 // F_o of step j (the forces at x_j) held over both, as Verlet holds f over its two half kicks:
 //   post_force of step j: v_A (the velocity there, after the first half kick) → left half →
-//     v_j, the analytic velocity at t_j → right half → v_R. f is set to
-//     f_R = m (v_R − v_j)/(Δt/2) and v to v_j − Δt/2 f_R/m, so final_integrate
-//     (v += Δt/2 f/m) gives v_j and the next initial_integrate v_A of step j+1 = v_j + Δt/2
-//     f_R/m (= v_R), both up to round-off, and x_{j+1} = x_j + Δt v_A;
-//   the step that closes a coupling step: the left half sets v = v_j exactly and f = 0 (the
-//     state at t_j is sent to the gas); end_of_step sets f = f_R of the right half computed
-//     with the new gas data (pcdd::DragHalfSteps::next_force).
+//     v_j, the analytic velocity at t_j → right half → v_R. v is set to v_j and f to 0, so
+//     final_integrate (v += Δt/2 f/m) leaves v_j exactly; f_R = m (v_R − v_j)/(Δt/2) is kept
+//     per atom (pcdd::DragHalfSteps::next_force);
+//   end_of_step of step j: f = f_R, so the next initial_integrate gives v_A of step j+1 =
+//     v_j + Δt/2 f_R/m (= v_R up to round-off) and x_{j+1} = x_j + Δt v_A.
 // END_OF_STEP runs after every fix's final_integrate, so the order of the integrator fixes
 // does not matter; fixes that add forces must come before this one (init() stops otherwise:
 // their force would be overwritten).
-// The state at the end of every coupling step is therefore exactly (x_j, v_j), both fully
-// determined by the previous state: the setup of a run computes the right half from v_j exactly as the
+// The state at the end of every step is therefore exactly (x_j, v_j), both fully determined
+// by the previous state: the setup of a run computes the right half from v_j exactly as the
 // uninterrupted run did at step j (same gas data; the same forces only if the contact forces
 // do not depend on velocity, see "Resume" below), so a run stopped with write_restart and resumed
 // with read_restart at a coupling-step boundary is bitwise the uninterrupted one. The setup of a run only gives the first half kick of its
@@ -268,9 +266,8 @@ void FixCouplingPcdd::post_force(int /*vflag*/) {
 
 void FixCouplingPcdd::end_of_step() {
   // The analytic state of this step (see the top of the file): after every final_integrate.
-  // Only at the end of a coupling step (v = v_j exactly, f = 0 for final_integrate) the force
-  // of the next first half kick is still to be set, one copy per run of group particles; inside
-  // one, post_force has already put it into f.
+  // v is v_j already (post_force set it and f = 0 for final_integrate): only the force of the
+  // next first half kick is set, one copy per run of group particles.
   const int nlocal = atom->nlocal;
   double** v = atom->v;
   if (pending_force_) {
@@ -351,6 +348,7 @@ void FixCouplingPcdd::drag_step(bool left_half, bool right_half) {
   // the left half, no gas data to fetch before the right one).
   if (left_half && right_half && have_interval_ && halves_done_ + 1 != 2 * steps_per_coupling_) {
     for_group_ranges([&](int first, int last) { drag_.both_halves(first, last, mass, v, f); });
+    pending_force_ = true;
     halves_done_ += 2;
     return;
   }

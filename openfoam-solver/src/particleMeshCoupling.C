@@ -651,7 +651,10 @@ void particleMeshCoupling::updateGrid2D
         const scalar high = max(constant::mathematical::pi*r*r - faceArea_[2*f + 1], 0.0);
         if (!(low > 0 && high > 0))
         {
-            updateGrid2D(particles, local, false);  // a sliver: the general path for all
+            // A sliver: the general path for all (the serial path's count of particles
+            // outside the mesh starts again with it).
+            if (local) outside_ = 0;
+            updateGrid2D(particles, local, false);
             return;
         }
         const scalar t = 0.0 + low + high;

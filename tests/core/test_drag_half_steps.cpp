@@ -2,9 +2,8 @@
 // form of m dv/dt = β (u − v) + F_o with F_o held: v(t) = v_∞ + (v_0 − v_∞) e^(−t/τ),
 // v_∞ = u + F_o/β, τ = m/β; the impulse they credit is the drag impulse ∫ β (u − v) dt of that
 // solution. The passes are driven as LIGGGHTS' velocity Verlet drives fix coupling/pcdd:
-// initial_integrate v += h f/m, the forces, the pass, final_integrate v += h f/m; after the
-// step that closes a coupling step (left_half, right_half_after_left) end_of_step f =
-// next_force().
+// initial_integrate v += h f/m, the forces, the pass, final_integrate v += h f/m, end_of_step
+// f = next_force().
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,11 +80,11 @@ TEST(DragHalfSteps, ManyStepsFollowTheClosedForm) {
     if (s < steps) d.both_halves(0, n, mass, v.data(), f.data());
     else d.left_half(0, n, mass, v.data(), f.data());
     for (int j = 0; j < 3 * n; ++j) {
-      if (s == steps) {
-        EXPECT_EQ(f[j], 0.0);  // the last step: v is v_j exactly
-      }
-      v[j] += kH * f[j] / kMass;  // final_integrate
+      EXPECT_EQ(f[j], 0.0);
+      v[j] += kH * f[j] / kMass;  // final_integrate: v stays exactly v_j
     }
+    if (s < steps)
+      for (int j = 0; j < 3 * n; ++j) f[j] = d.next_force()[j];  // end_of_step
   }
   const double t = steps * kDt;
   for (int i = 0; i < n; ++i)
@@ -113,11 +112,10 @@ TEST(DragHalfSteps, BothHalvesAreTheLeftAndRightHalfInOnePass) {
   b.left_half(0, 3, mass, vb, fb);
   b.right_half_after_left(0, 3, mass, vb);
   for (int j = 0; j < 9; ++j) {
-    // The same f_R (the same arithmetic); both_halves leaves v_j − h f_R/m, which the final
-    // half kick takes to left_half's v_j up to round-off.
-    EXPECT_EQ(fa[j], b.next_force()[j]);
+    EXPECT_EQ(va[j], vb[j]);  // v_j: the same arithmetic
+    EXPECT_EQ(fa[j], 0.0);
     EXPECT_EQ(fb[j], 0.0);
-    EXPECT_NEAR(va[j] + kH * fa[j] / kMass, vb[j], 4e-16 * std::abs(vb[j]));
+    EXPECT_EQ(a.next_force()[j], b.next_force()[j]);
     // The impulse of both halves is summed before it is added: equal to round-off.
     EXPECT_NEAR(a.impulse(j / 3, j % 3, 2), b.impulse(j / 3, j % 3, 2),
                 1e-15 * kMass * 2.0);
@@ -132,8 +130,8 @@ TEST(DragHalfSteps, NoGasDataIsFreeMotion) {
   double v[3] = {0.0, 0.0, 0.0}, f[3] = {kFRaw[0], kFRaw[1], kFRaw[2]};
   d.both_halves(0, 1, mass, v, f);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_DOUBLE_EQ(f[k], kFRaw[k]);                           // f_R = F
-    EXPECT_DOUBLE_EQ(v[k] + kH * f[k] / kMass, kFRaw[k] * kH / kMass);  // v_j = v_A + h F/m
+    EXPECT_DOUBLE_EQ(v[k], kFRaw[k] * kH / kMass);                        // v_j = v_A + h F/m
+    EXPECT_DOUBLE_EQ(d.next_force()[k], kFRaw[k]);                        // f_R = F
     EXPECT_NEAR(d.impulse(0, k, 2), 0.0, 1e-15 * std::abs(kFRaw[k]) * kDt);
   }
 }
@@ -152,7 +150,7 @@ TEST(DragHalfSteps, AChangedMassGetsItsOwnGain) {
   b.both_halves(0, 1, mass, vb, fb);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(va[k], vb[k]);
-    EXPECT_EQ(fa[k], fb[k]);
+    EXPECT_EQ(a.next_force()[k], b.next_force()[k]);
   }
 }
 
@@ -180,7 +178,7 @@ TEST(DragHalfSteps, GasDataOfManyParticlesAtOnceAreThoseSetOneByOne) {
   one.both_halves(0, n, mass, vo, fo);
   for (int j = 0; j < 3 * n; ++j) {
     EXPECT_EQ(vm[j], vo[j]) << j;
-    EXPECT_EQ(fm[j], fo[j]) << j;
+    EXPECT_EQ(many.next_force()[j], one.next_force()[j]) << j;
     EXPECT_EQ(many.impulse(j / 3, j % 3, 2), one.impulse(j / 3, j % 3, 2)) << j;
   }
   EXPECT_EQ(many.beta(first + 2), beta[2]);
@@ -214,8 +212,7 @@ TEST(DragHalfSteps, EntriesMoveWithTheirParticlesAndRangesLeaveTheOthers) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(vb[k], va[3 + k]);
     EXPECT_EQ(vb[6 + k], va[k]);
-    EXPECT_EQ(fb[k], fa[3 + k]);
-    EXPECT_EQ(fb[6 + k], fa[k]);
+    EXPECT_EQ(b.next_force()[k], a.next_force()[3 + k]);
     EXPECT_EQ(b.impulse(2, k, 2), a.impulse(0, k, 2));
     EXPECT_EQ(vb[3 + k], -7.0);  // outside the ranges: not touched
     EXPECT_EQ(fb[3 + k], -8.0);

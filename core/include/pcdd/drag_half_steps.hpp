@@ -19,13 +19,9 @@
 // reads per particle is what changes it: c (3 values), a, gain, the mass, the accumulated
 // impulse, LIGGGHTS' v and f; β, u and f_gas themselves are read once per coupling step. The
 // impulse is accumulated without its constant part −f_gas h per half step, which impulse() adds
-// when it is read. Inside a coupling step (both_halves) the pass leaves in f the force
-// f_R = m Δv_R / h of the next first half kick and in v the velocity v_j − Δv_R, so that
-// LIGGGHTS' final half kick (v += h f/m) gives v_j and its next first half kick v_R, both up to
-// round-off, with nothing written between them. The step that closes a coupling step
-// (left_half) leaves v = v_j exactly and f = 0, and the right half's force is set after the new
-// gas data (next_force(), see fix_coupling_pcdd.cpp): the state sent to the gas, dumped at a
-// coupling-step boundary, or written to a restart file there is v_j exactly.
+// when it is read; and a pass leaves v at the velocity it computed and f = 0, so LIGGGHTS'
+// final half kick (v += Δt/2 f/m) keeps v exactly and only the force of the next half kick has
+// to be set after it (next_force(), see fix_coupling_pcdd.cpp).
 //
 // Index ranges [first, last) are particle indices; v and f are 3-per-particle arrays in the
 // same order (LIGGGHTS' atom->v[0], atom->f[0]); mass holds each particle's mass.
@@ -63,9 +59,8 @@ class DragHalfSteps {
   void refresh_gains(std::size_t first, std::size_t last, const double* mass);
 
   // Both half steps of one DEM step inside a coupling step, from v = v_A (after the first
-  // Verlet half kick) and f = F_raw: f becomes the force f_R = m (v_R − v_j)/h of the next first
-  // half kick and v becomes v_j − h f_R/m, which the final half kick v += h f/m takes to v_j
-  // (the velocity at t_j) up to round-off. next_force() is not used.
+  // Verlet half kick) and f = F_raw: v becomes v_j (the velocity at t_j), f becomes 0 and
+  // next_force() the force m (v_R − v_j)/h of the next first half kick.
   void both_halves(std::size_t first, std::size_t last, const double* mass, double* v, double* f);
   // The left half only, from v = v_A and f = F_raw: v becomes v_j, f becomes 0, and
   // next_force() keeps F_raw for a right half of the same step (right_half_after_left).
@@ -78,8 +73,7 @@ class DragHalfSteps {
   // of the next first half kick.
   void right_half(std::size_t first, std::size_t last, const double* mass, const double* v,
                   double* f);
-  // Per particle, 3 values: the force the next first half kick uses, set by left_half (F_raw)
-  // and right_half_after_left (f_R).
+  // Per particle, 3 values: the force the next first half kick uses, set by the passes above.
   const double* next_force() const { return next_force_.data(); }
 
   // The drag impulse particle i received over the coupling step so far, component k, after
@@ -102,8 +96,8 @@ class DragHalfSteps {
   std::vector<double> a_;             // gain β
   std::vector<double> gain_;          // φ h / m
   std::vector<double> impulse_part_;  // Σ m Δv − F_raw h over the half steps, 3 per particle
+  std::vector<double> next_force_;    // F_raw between a left and a right half; then f_R
   // Read once per coupling step, or when a mass changes.
-  std::vector<double> next_force_;  // F_raw between a left and a right half; then f_R
   std::vector<double> gain_mass_;  // the m gain was computed for (0: not yet)
   std::vector<double> beta_;       // β [kg/s] (0: no gas data)
   std::vector<double> u_;          // gas velocity, 3 per particle [m/s]
