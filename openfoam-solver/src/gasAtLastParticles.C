@@ -15,14 +15,11 @@ void gasAtLastParticles::store
     const UList<bool>& overlapsMesh
 )
 {
-    U_ = U;
-    gradP_ = gradP;
-    nu_ = nu;
-    epsCell_ = epsCell;
-    overlaps_ = overlapsMesh;
-    id_ = set.id;
-    membership_ = set.membership;
-    valid_ = !set.id.empty() && set.id.size() == set.size();
+    // Copies of the caller's lists, taken (pcddFoam itself uses take()).
+    List<vector> u(U), g(gradP);
+    List<scalar> v(nu), e(epsCell);
+    List<bool> o(overlapsMesh);
+    take(set, u, g, v, e, o);
 }
 
 
